@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "landsim/core/units.hpp"
+#include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 
 namespace landsim::orchestrator {
@@ -40,9 +41,11 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
       << x[kZg] << ", \"sink_rate_mps\": " << -v.last.climb_rate << ", \"airspeed_mps\": " << v.last.airspeed
       << ",\n     \"alpha_deg\": " << v.last.alpha / deg << ", \"pitch_deg\": " << x[kTheta] / deg
       << ", \"bank_deg\": " << x[kGamma] / deg << ", \"heading_deg\": " << x[kPsi] / deg;
-    if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15
-      const auto t = sim::evaluate_touchdown(v.last, s.tolerances);
-      j << ",\n     \"past_threshold_m\": " << t.past_threshold << ", \"within_tolerances\": "
+    if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15, in the runway's or the moving deck's axes
+      const auto t = sim::evaluate_touchdown(sim::in_landing_axes(s, s.vehicle(v.vehicle), v.last), s.tolerances);
+      j << ",\n     \"landed_on\": \"" << (s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway")
+        << "\", \"past_threshold_m\": " << t.past_threshold << ", \"lateral_m\": " << t.lateral
+        << ", \"heading_error_deg\": " << t.heading_error / deg << ", \"within_tolerances\": "
         << (t.within_tolerances() ? "true" : "false") << ", \"violations\": [";
       for (std::size_t k = 0; k < t.violations.size(); ++k) j << (k ? ", " : "") << '"' << t.violations[k] << '"';
       j << "]";
@@ -59,7 +62,8 @@ std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {
     << std::setw(10) << "sink m/s" << std::setw(9) << "ϑ, deg" << std::setw(9) << "γ, deg" << "\n";
   o << std::fixed << std::setprecision(1);
   for (const auto& v : r.vehicles) {
-    const auto& x = v.last.x;
+    const sim::Sample landing = sim::in_landing_axes(s, s.vehicle(v.vehicle), v.last);
+    const auto& x = landing.x;
     o << std::left << std::setw(26) << s.vehicle(v.vehicle).name << std::setw(11) << sim::end_reason_name(v.reason)
       << std::right << std::setw(9) << v.last.t << std::setw(10) << x[kXg] << std::setw(9) << x[kYg] << std::setw(9)
       << x[kZg] << std::setw(9) << v.last.airspeed << std::setw(10) << std::setprecision(2) << -v.last.climb_rate
@@ -67,8 +71,9 @@ std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {
       << "\n";
     if (!v.message.empty()) o << "    " << v.message << "\n";
     if (v.reason == sim::EndReason::kTouchdown) {
-      const auto t = sim::evaluate_touchdown(v.last, s.tolerances);
-      o << "    touchdown " << t.past_threshold << " m past the threshold: "
+      const auto t = sim::evaluate_touchdown(landing, s.tolerances);
+      o << "    touchdown " << t.past_threshold << " m past the " << (s.vehicle(v.vehicle).lands_on_deck() ? "deck's " : "")
+        << "threshold: "
         << (t.within_tolerances() ? "within the tolerances" : "OUTSIDE the tolerances") << "\n";
       for (const auto& line : t.violations) o << "      " << line << "\n";
     }

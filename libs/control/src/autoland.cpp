@@ -27,6 +27,7 @@ HoldTargets speed_and_yaw_damper(double speed) {
 LateralGuidanceParams lateral_params(const AutolandSettings& s) {
   LateralGuidanceParams p;
   p.vectoring_heading = s.vectoring_heading;
+  p.start_in_capture = s.on_localizer;
   return p;
 }
 }  // namespace

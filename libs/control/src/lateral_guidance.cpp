@@ -21,7 +21,8 @@ double line_capture_bank(double z, double z_rate, double along_rate, double spee
   return std::clamp(bank, -max_bank, max_bank);
 }
 
-LateralGuidance::LateralGuidance(LateralGuidanceParams p, nav::IlsGeometry ils) : p_(p), ils_(ils) {}
+LateralGuidance::LateralGuidance(LateralGuidanceParams p, nav::IlsGeometry ils)
+    : p_(p), ils_(ils), mode_(p.start_in_capture ? LateralMode::kCapture : LateralMode::kVectoring) {}
 
 double LateralGuidance::bank_command(const LateralInput& in) {
   if (mode_ == LateralMode::kVectoring) {

@@ -24,6 +24,7 @@ pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_hei
   v.autoland.reset();
   v.autopilot.reset();
   v.takeover.reset();
+  v.ship_approach.reset();
   v.pilot->flare_law.height = flare_height;
   v.pilot->flare_law.thrust = law;
   v.pilot->flare.gain = k_y;

@@ -1,5 +1,7 @@
 #include "landsim/sim/scenario.hpp"
 
+#include "landsim/ship/deck_axes.hpp"
+
 #include <filesystem>
 
 #include "landsim/core/units.hpp"
@@ -343,7 +345,7 @@ Scenario load_scenario(const std::string& file) {
         throw a.error("desired_trajectory", "'anthropocentric' flies the vehicle's pilot's trajectory: give a 'pilot'");
     }
     if (f.has("ship_approach")) {
-      if (v.autopilot || v.autoland) throw f.error("ship_approach", "give one of 'autopilot', 'autoland', 'ship_approach'");
+      if (v.autopilot) throw f.error("ship_approach", "give either 'autopilot' or 'ship_approach'");
       if (!s.ship) throw f.error("ship_approach", "needs the scenario's 'ship'");
       Fields a = f.child("ship_approach");
       ShipApproach sa;
@@ -351,10 +353,25 @@ Scenario load_scenario(const std::string& file) {
       sa.airspeed = a.positive("airspeed", Dimension::kSpeed);
       sa.bank_limit = a.has("bank_limit") ? a.positive("bank_limit", Dimension::kAngle) : sa.bank_limit;
       if (sa.bank_limit >= 1.2) throw a.error("bank_limit", "must be below 69 deg");
+      if (a.has("along_limit")) {
+        sa.along_limit = a.quantity("along_limit", Dimension::kLength);
+        if (sa.along_limit >= 0) throw a.error("along_limit", "X_r is before the touchdown point: must be negative");
+      }
       a.finish();
       v.ship_approach = sa;
+      if (v.autoland) {  // the landing on the deck (docs/ship-landing.md)
+        if (s.ship->start.y() != 0.0)
+          throw f.error("ship_approach", "the deck landing needs the ship's 'height' 0 m (the ground contact is at Yg = 0)");
+        if (std::abs(v.autoland->altitude - sa.altitude) > 1e-9)
+          throw f.error("autoland", "'altitude' must equal the ship_approach's: the line is joined at it");
+        // Still air as it moves over the deck: −WK in the deck's axes.
+        v.nominal_wind = ship::deck_relative(ship::ship_state(*s.ship, 0.0), Eigen::Vector3d::Zero(),
+                                             Eigen::Vector3d::Zero(), 0.0).velocity;
+      }
     }
     if (f.has("pilot")) v.pilot = read_pilot(f.child("pilot"));
+    if (v.pilot && v.ship_approach && !v.autoland)
+      throw f.error("pilot", "the ship approach has no manual phase of its own: give an 'autoland' for the pilot to take over from");
     if (f.has("takeover")) {
       if (!v.pilot) throw f.error("takeover", "needs a 'pilot' to take over");
       if (!v.autoland && !v.autopilot) throw f.error("takeover", "nothing to take over from: the pilot flies from the start");

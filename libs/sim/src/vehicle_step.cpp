@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "landsim/core/units.hpp"
+#include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/desired_trajectory.hpp"
 
 #include "landsim/airframe/air_relative.hpp"
@@ -20,31 +21,40 @@ airframe::Evaluation<double> evaluation(const Scenario& s, const Vehicle& v, con
   return airframe::evaluate<double>(x, u, env, s.aircraft, s.config(v), s.model);
 }
 
+// The air the initial state was trimmed in (its wind at t = 0), still air for a given state: the loops are designed,
+// and their load-factor reference taken, where the aircraft is in level flight.
+airframe::Environment trim_environment(const Scenario& s, const Vehicle& v) {
+  if (v.trim) return v.trim->environment;
+  airframe::Environment env;
+  env.density = s.atmosphere.density_model;
+  return env;
+}
+
 }  // namespace
 
 ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s), vehicle_(v), last_(v.initial_controls) {
   if (v.autopilot)
     holds_.emplace(*v.autopilot, control::HoldGains{}, control::Authority{}, v.initial_controls, s.frame);
+  const airframe::Environment env = trim_environment(s, v);
   if (v.ship_approach) {  // SPEC §14: the roll channel designed from the aircraft's own linearization, as the autoland's
-    airframe::Environment env;
-    env.density = s.atmosphere.density_model;
     const auto lin = airframe::jacobians(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v), s.model);
     bank_flight_.emplace(control::design_autopilot(lin, v.initial_state).roll, v.initial_controls,
                          v.ship_approach->altitude, v.ship_approach->airspeed, s.frame);
     control::ShipLineGuidanceParams p;
     p.bank_limit = v.ship_approach->bank_limit;
+    p.along_limit = v.ship_approach->along_limit;
     ship_line_.emplace(p);
   }
   if (v.autoland) {
-    // The loops designed from the aircraft's own linearization at the initial (trimmed) state, in still air.
-    airframe::Environment env;
-    env.density = s.atmosphere.density_model;
+    // The loops designed from the aircraft's own linearization at the initial (trimmed) state.
     const auto lin = airframe::jacobians(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v), s.model);
     const double ny = airframe::evaluate<double>(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v),
                                                  s.model).normal_load_factor;
     control::AutolandSettings settings = *v.autoland;
     if (v.anthropocentric) settings.flare = anthropocentric_flare(s, v).law;  // SPEC §13: the pilot's flare
-    autoland_.emplace(control::design_autopilot(lin, v.initial_state), settings, v.initial_controls, ny, s.frame);
+    settings.on_localizer = v.lands_on_deck();
+    autoland_plan_.emplace(AutolandPlan{control::design_autopilot(lin, v.initial_state), settings, ny});
+    if (!v.lands_on_deck()) autoland_.emplace(autoland_plan_->design, settings, v.initial_controls, ny, s.frame);
   }
   if (v.pilot) {
     pilot::GlideslopeTrim elevator;
@@ -61,7 +71,11 @@ airframe::TrimResult glideslope_trim(const Scenario& s, const Vehicle& v, double
   req.airspeed = airspeed;
   req.flight_path = -3.0 * units::kDeg;
   req.height = height;
-  req.environment.density = s.atmosphere.density_model;
+  req.environment = nominal_air(s, v);
+  if (v.nominal_wind.squaredNorm() > 0) {  // the deck's glideslope: the path over the deck, on its line
+    req.flight_path_over_ground = true;
+    req.track = 0.0;
+  }
   return airframe::trim(s.aircraft, s.config(v), req, s.model);
 }
 
@@ -71,19 +85,28 @@ std::vector<control::ModeChange> ControlSource::take_mode_changes() {
 
 Controls ControlSource::step(double t, const State& x, const atmosphere::AirData& air) {
   Controls u = vehicle_.initial_controls;
-  std::optional<control::AutolandMeasurement> measured;
-  if (autoland_ || pilot_ || ship_line_) {
+  std::optional<control::AutolandMeasurement> measured;  // in the landing's axes: the runway's or the deck's
+  if (autoland_plan_ || pilot_ || ship_line_) {
     const auto e = evaluation(scenario_, vehicle_, x, last_, air);
     measured = control::AutolandMeasurement{t, x, e.xdot.segment<3>(kXg), e.airspeed, e.alpha_fuselage, e.beta,
                                             e.normal_load_factor, airframe::main_gear_height(x, scenario_.aircraft)};
   }
-  if (autoland_) u = autoland_->step(*measured);
-  if (ship_line_) {
+  if (ship_line_ && !autoland_) {  // SPEC §14: onto the moving line
     const Eigen::Vector3d& velocity = measured->ground_velocity;
     const control::HorizontalMotion motion{{x[kXg], x[kZg]}, {velocity.x(), velocity.z()}};
     const double bank = ship_line_->bank_command(t, motion, ship::ship_state(*scenario_.ship, t), {air.wind.x(), air.wind.z()});
     u = bank_flight_->controls({x, measured->airspeed, measured->alpha, velocity.y()}, measured->beta, bank);
+    if (autoland_plan_ && ship_line_->mode() == control::ShipLineMode::kTracking) {
+      // On the line: the autoland lands on the deck from here (the line-tracking law it starts with is the ship
+      // guidance's own, lateral_guidance's line_capture_bank). Its loops keep the level-flight trim they were
+      // designed at (the elevator and ny of the turn just flown are no trim); the autothrottle starts from the lever.
+      Controls trim = vehicle_.initial_controls;
+      trim[kThrottle] = last_[kThrottle];
+      autoland_.emplace(autoland_plan_->design, autoland_plan_->settings, trim, autoland_plan_->ny_trim, scenario_.frame);
+    }
   }
+  if (measured && vehicle_.lands_on_deck()) measured = in_deck_axes(*measured, ship::ship_state(*scenario_.ship, t));
+  if (autoland_) u = autoland_->step(*measured);
   if (holds_) {
     const auto a = airframe::air_relative<double>(x, air.wind);
     control::Measurement m;

@@ -27,6 +27,7 @@ struct AutolandSettings {
   double k_sideslip = 2.0;       // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
   FlareLaw flare;
   nav::IlsGeometry ils;
+  bool on_localizer = false;     // started on the course: localizer capture from the first step (the deck landing)
 };
 
 // What the autoland measures at step k (the caller computes it from the state, the air data and the previous

@@ -33,6 +33,7 @@ struct LateralGuidanceParams {
   bool crosswind_lead = true;       // Zупр of [Z] (localizer_turn.hpp); false: Zупр = 0
   std::optional<double> k_wind;     // K_wind, s; unset: crosswind_lead_gain(Δφвект)
   bool start_on_linear_zone = false;  // the εk-only comparison of [Z]
+  bool start_in_capture = false;      // on the course already: the capture law from the start (the deck landing)
 };
 
 struct LateralInput {
@@ -56,7 +57,7 @@ class LateralGuidance {
  private:
   LateralGuidanceParams p_;
   nav::IlsGeometry ils_;
-  LateralMode mode_ = LateralMode::kVectoring;
+  LateralMode mode_;
   std::optional<double> turn_start_;
 };
 

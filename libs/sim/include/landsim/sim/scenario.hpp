@@ -3,6 +3,7 @@
 // wind, ship), the frame, the end condition, and one or several vehicles, each with its initial state (trimmed,
 // or explicit like the seed's point H1), its configuration and its guidance variant (open-loop controls or
 // autopilot holds).
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,11 +28,13 @@ struct ControlScript {
   Controls at(double t) const;
 };
 
-// SPEC §14: level flight onto the moving ship's final-approach line by the minimum-time bank program.
+// SPEC §14: level flight onto the moving ship's final-approach line by the minimum-time bank program; with an
+// `autoland` too, the landing on the deck from the line (docs/ship-landing.md).
 struct ShipApproach {
   double altitude = 300;   // m
   double airspeed = 80;    // m/s
   double bank_limit = 0.5236;  // γ0, rad
+  double along_limit = std::numeric_limits<double>::infinity();  // X_r of [S] (13), m from the touchdown point
 };
 
 struct Vehicle {
@@ -48,6 +51,11 @@ struct Vehicle {
   bool anthropocentric = false;  // the autoland flies the pilot's desired trajectory (SPEC §13, desired_trajectory)
   std::optional<pilot::PilotSettings> pilot;           // the modelled pilot (SPEC §9, §13): always computing …
   std::optional<Takeover> takeover;                    // … and flying from the takeover on
+
+  // Onto the ship's line, then the autoland in the deck's axes (ship/deck_axes.hpp).
+  bool lands_on_deck() const { return ship_approach && autoland; }
+  // The air of the nominal landing in the landing's axes (deck_landing.hpp's nominal_air), m/s: zero on a runway.
+  Eigen::Vector3d nominal_wind = Eigen::Vector3d::Zero();
 };
 
 struct Scenario {

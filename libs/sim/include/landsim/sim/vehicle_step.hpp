@@ -37,6 +37,12 @@ class ControlSource {
   std::optional<pilot::LandingPilot> pilot_;
   std::optional<control::BankFlight> bank_flight_;      // the ship approach: level flight on a bank command …
   std::optional<control::ShipLineGuidance> ship_line_;  // … from the minimum-time program onto the moving line
+  struct AutolandPlan {  // the autoland's design and settings (a deck landing builds it when the line is reached)
+    control::AutopilotDesign design;
+    control::AutolandSettings settings;
+    double ny_trim;
+  };
+  std::optional<AutolandPlan> autoland_plan_;
   Controls last_ = Controls::Zero();  // u_{k−1}, as flown: the measured ny is the previous frame's
   Controls automatic_ = Controls::Zero();
   std::optional<Controls> pilot_u_;

@@ -1,0 +1,33 @@
+#pragma once
+// The landing axes of the deck (SPEC §0's runway axes carried by the ship of SPEC §4): origin at the ship's
+// touchdown point, X along the final-approach line's heading ψK + Δψ_ПK, Y up, Z to the right. The ship moves
+// straight at constant speed, so these axes are inertial: an aircraft's air-relative motion is the same in them,
+// and the automatic landing of SPEC §5–§7, written for a runway at rest, lands on the deck when it is given the
+// position, heading and ground velocity in them (the air mass then moves at wind − ship velocity: a headwind of WK
+// on a line along the centreline). Rotation about the vertical only: attitudes other than ψ, body rates and body
+// velocities' magnitudes are unchanged (docs/ship-landing.md).
+#include <Eigen/Core>
+#include <cmath>
+
+#include "landsim/ship/ship.hpp"
+
+namespace landsim::ship {
+
+struct DeckRelative {
+  Eigen::Vector3d position;  // m, from the touchdown point
+  Eigen::Vector3d velocity;  // m/s, relative to the ship
+  double heading = 0;        // ψ relative to the approach line, rad, in (−π, π]
+};
+
+// position, velocity: world (landing) axes; heading: ψ in the world axes.
+inline DeckRelative deck_relative(const ShipState& ship, const Eigen::Vector3d& position,
+                                  const Eigen::Vector3d& velocity, double heading) {
+  // ψ positive nose left: the line's heading points along (cos ψL, 0, −sin ψL), its right along (sin ψL, 0, cos ψL).
+  const double psi = ship.approach_heading;
+  const Eigen::Vector3d along(std::cos(psi), 0.0, -std::sin(psi)), up(0.0, 1.0, 0.0), right(std::sin(psi), 0.0, std::cos(psi));
+  const Eigen::Vector3d d = position - ship.touchdown_point, w = velocity - ship.velocity;
+  return {{d.dot(along), d.dot(up), d.dot(right)}, {w.dot(along), w.dot(up), w.dot(right)},
+          std::remainder(heading - psi, 2.0 * M_PI)};
+}
+
+}  // namespace landsim::ship

@@ -1,0 +1,44 @@
+#include "landsim/sim/deck_landing.hpp"
+
+#include "landsim/core/rotation.hpp"
+#include "landsim/ship/deck_axes.hpp"
+
+namespace landsim::sim {
+namespace {
+
+ship::DeckRelative deck_pose(const ship::ShipState& ship, const State& x, const Eigen::Vector3d& ground_velocity) {
+  return ship::deck_relative(ship, {x[kXg], x[kYg], x[kZg]}, ground_velocity, x[kPsi]);
+}
+
+State with_deck_pose(State x, const ship::DeckRelative& d) {
+  x[kXg] = d.position.x(), x[kYg] = d.position.y(), x[kZg] = d.position.z(), x[kPsi] = d.heading;
+  return x;
+}
+
+}  // namespace
+
+airframe::Environment nominal_air(const Scenario& s, const Vehicle& v) {
+  airframe::Environment env;
+  env.density = s.atmosphere.density_model;
+  env.wind = v.nominal_wind;
+  return env;
+}
+
+control::AutolandMeasurement in_deck_axes(const control::AutolandMeasurement& world, const ship::ShipState& ship) {
+  const ship::DeckRelative d = deck_pose(ship, world.x, world.ground_velocity);
+  control::AutolandMeasurement m = world;
+  m.x = with_deck_pose(world.x, d);
+  m.ground_velocity = d.velocity;
+  return m;
+}
+
+Sample in_landing_axes(const Scenario& s, const Vehicle& v, const Sample& world) {
+  if (!v.lands_on_deck()) return world;
+  const State& x = world.x;
+  const Eigen::Vector3d velocity = body_to_earth(x[kPsi], x[kTheta], x[kGamma]) * x.head<3>();
+  Sample r = world;
+  r.x = with_deck_pose(x, deck_pose(ship::ship_state(*s.ship, world.t), x, velocity));
+  return r;
+}
+
+}  // namespace landsim::sim
