@@ -29,11 +29,11 @@ vehicles:
     ship_approach: *approach
     autoland: &anthropocentric {vectoring_heading: 0 deg, altitude: 300 m, airspeed: 140 kt,
                                 desired_trajectory: anthropocentric}
-    pilot: &pilot
+    pilot: &pilot               # the pilot of pilot_landing.yaml, his flare for this deck:
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}   # K_y = 0.162 deg/m
-      flare_height: 36.2 m     # H_opt and the law of `landsim flare-zone deploy/scenarios/pilot_landing.yaml`
-      flare_thrust: R1
+      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+      flare_height: 27.2 m     # H_opt and law of `landsim flare-zone deploy/scenarios/ship_landing.yaml --vehicle 2`
+      flare_thrust: R4
       airspeed: 140 kt
   - name: anthropocentric, takeover
     initial:
@@ -41,5 +41,5 @@ vehicles:
     ship_approach: *approach
     autoland: *anthropocentric
     pilot: *pilot
-    takeover: {height: 36.2 m}    # the pilot's own flare height
+    takeover: {height: 27.2 m}    # the pilot's own flare height on this deck
 end: {time: 400 s, touchdown: true}

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "landsim/pilot/parameter_ranges.hpp"
@@ -31,8 +32,16 @@ void print_zone(const pilot::FlareZone& z) {
 
 }  // namespace
 
-int flare_zone_report(const std::string& scenario_file, const std::string& chart_csv, int chart_points) {
+int flare_zone_report(const std::string& scenario_file, const std::string& chart_csv, int chart_points,
+                      std::optional<int> vehicle) {
   sim::FlareTrialSetup setup{sim::load_scenario(scenario_file), sim::flare_zone_tolerances()};
+  if (vehicle) {  // that vehicle's pilot in the nominal air of its landing (on the deck: the ship's air over it)
+    if (*vehicle < 1 || *vehicle > static_cast<int>(setup.scenario.vehicles.size()))
+      throw std::invalid_argument(scenario_file + ": there is no vehicle " + std::to_string(*vehicle));
+    const sim::Vehicle& v = setup.scenario.vehicle(*vehicle);
+    if (!v.pilot) throw std::invalid_argument(scenario_file + ": vehicle " + std::to_string(*vehicle) + " has no 'pilot'");
+    setup = sim::nominal_landing(setup.scenario, v, setup.tolerances);
+  }
   if (!setup.scenario.vehicles.front().pilot)
     throw std::invalid_argument(scenario_file + ": vehicle 1 has no 'pilot' to find the flare zone of");
   const auto fly = sim::flare_trials(setup);

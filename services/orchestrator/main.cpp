@@ -127,6 +127,9 @@ int main(int argc, char** argv) {
   int chart_points = 8;
   zone_cmd->add_option("--chart-csv", chart_csv, "write every law's zone on a K_y grid to this CSV");
   zone_cmd->add_option("--chart-points", chart_points, "K_y grid points per law")->check(CLI::Range(2, 100));
+  std::optional<int> zone_vehicle;
+  zone_cmd->add_option("--vehicle", zone_vehicle,
+                       "this vehicle's pilot, trimmed on the glideslope in the nominal air of its landing (a deck's)");
   auto* takeover_cmd = app.add_subcommand("takeover-study", "pilot takeovers all along the approach (SPEC §13)");
   takeover_cmd->add_option("scenario", file, "scenario YAML: autoland variants, each with a pilot")->required();
   std::string takeover_csv;
@@ -162,7 +165,7 @@ int main(int argc, char** argv) {
     if (*optimize_cmd) return orchestrator::optimize(optimize_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
-    if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points);
+    if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);
     if (*design_cmd) return orchestrator::design_report(aircraft, config, airspeed, height, responses_csv);
   } catch (const sim::InputError& e) {
     std::cerr << "landsim: " << e.what() << "\n";

@@ -44,6 +44,13 @@ inline std::vector<std::string> lines(const std::string& path) {
   return out;
 }
 
+// How often `what` occurs in `text`.
+inline std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
 inline std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream in(line);

@@ -121,16 +121,23 @@ TEST(Distributed, APilotTakeoverGivesTheInProcessHistory) {
 }
 
 // SPEC §14: three aircraft onto the moving ship's line, the ship a service of its own: every history as in-process.
-TEST(Distributed, AShipApproachGivesTheInProcessHistories) {
+// The deck landing (docs/ship-landing.md): the ship approach's program, the hand-over on the line and the autoland
+// in the deck's axes, with the ship service in the world — three variants, the pilot taking over in one.
+TEST(Distributed, AShipLandingGivesTheInProcessHistoriesAndLandsOnTheDeck) {
   const std::string dir = temp_dir();
   std::string out;
-  const std::string file = scenario("ship_approach.yaml");
+  const std::string file = scenario("ship_landing.yaml");
   ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/distributed", "--quiet"}, &out, dir), 0) << out;
   ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &out, dir), 0) << out;
   for (int v = 1; v <= 3; ++v) {
     const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
     EXPECT_TRUE(read_file(dir + "/distributed" + name) == read_file(dir + "/in-process" + name)) << name;
   }
+  const std::string summary = read_file(dir + "/distributed/summary.json");
+  EXPECT_EQ(count(summary, "\"landed_on\": \"deck\""), 3u) << summary;
+  EXPECT_EQ(count(summary, "\"within_tolerances\": true"), 3u) << summary;
+  // Each autoland starts on the line: its first mode change is the hand-over from the ship approach.
+  EXPECT_EQ(count(read_file(dir + "/distributed/events.csv"), "vectoring -> localizer_capture"), 3u);
 }
 
 TEST(Distributed, AnInvalidScenarioIsRefusedBeforeAnyProcessStarts) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "landsim/airframe/touchdown.hpp"
+#include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/runner.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 
@@ -13,6 +14,24 @@ TouchdownTolerances flare_zone_tolerances() {
   TouchdownTolerances t;
   t.max_sink = 1.83;
   return t;
+}
+
+FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const TouchdownTolerances& tolerances) {
+  Scenario nominal = s;
+  nominal.atmosphere = {};
+  nominal.atmosphere.density_model = s.atmosphere.density_model;
+  atmosphere::MeanWind air;
+  air.at_reference = nominal_air(s, v).wind;
+  nominal.atmosphere.wind = atmosphere::WindField(air, std::nullopt, {});
+  nominal.ship.reset();
+  Vehicle pilot_only = v;  // keeps the nominal wind: his trims are those of his landing
+  pilot_only.ship_approach.reset();
+  const double speed = v.pilot ? v.pilot->approach_speed : v.initial_state.head<3>().norm();
+  const auto trim = glideslope_trim(s, v, speed, 100.0);
+  pilot_only.initial_state = trim.x;
+  pilot_only.initial_controls = trim.u;
+  nominal.vehicles = {pilot_only};
+  return {nominal, tolerances};
 }
 
 pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_height, control::FlareThrust law,

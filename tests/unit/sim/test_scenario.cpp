@@ -125,3 +125,44 @@ TEST(ControlScript, InterpolatesAndHolds) {
 }
 
 }  // namespace
+
+namespace {
+
+// ship_landing.yaml with its aircraft path made absolute.
+std::string ship_landing() {
+  return edited(source_file("deploy/scenarios/ship_landing.yaml"), "aircraft: ../aircraft/b747-100.yaml",
+                "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/b747-100.yaml");
+}
+
+}  // namespace
+
+TEST(Scenario, ADeckLandingsAltitudeIsTheLines) {
+  expect_refused(edited(ship_landing(), "{vectoring_heading: 0 deg, altitude: 300 m, airspeed: 140 kt, flare_height",
+                        "{vectoring_heading: 0 deg, altitude: 450 m, airspeed: 140 kt, flare_height"),
+                 "vehicles[0].autoland", "must equal the ship_approach's");
+}
+
+TEST(Scenario, TheAlongLimitIsBeforeTheTouchdownPoint) {
+  expect_refused(edited(ship_landing(), "along_limit: -9000 m", "along_limit: 500 m"),
+                 "vehicles[0].ship_approach.along_limit", "must be negative");
+}
+
+TEST(Scenario, ADeckLandingNeedsTheDeckAtHeightZero) {
+  expect_refused(edited(ship_landing(), "  z: 0 m\n  course: 0 deg", "  z: 0 m\n  height: 20 m\n  course: 0 deg"),
+                 "vehicles[0].ship_approach", "height' 0 m");
+}
+
+TEST(Scenario, APilotOnTheShipApproachNeedsAnAutolandToTakeOverFrom) {
+  std::string text = edited(ship_landing(), "    autoland: *anthropocentric\n    pilot: *pilot\n    takeover: {height: 36.2 m}",
+                            "    pilot: *pilot");
+  expect_refused(text, "vehicles[2].pilot", "give an 'autoland'");
+}
+
+TEST(Scenario, ADeckLandersNominalAirIsTheShipsMotionOverTheDeck) {
+  const sim::Scenario s = sim::load_scenario(write_temp("scenario.yaml", ship_landing()));
+  // 12 m/s on the track 0° + 2° drift, the line 9° right of the centreline: 11.78 m/s down the line, 2.29 m/s across.
+  const Eigen::Vector3d w = s.vehicles[0].nominal_wind;
+  EXPECT_NEAR(w.x(), -12.0 * std::cos(11.0 * units::kDeg), 1e-9);
+  EXPECT_NEAR(std::abs(w.z()), 12.0 * std::sin(11.0 * units::kDeg), 1e-9);
+  EXPECT_TRUE(s.vehicles[0].lands_on_deck());
+}

@@ -18,6 +18,11 @@ struct FlareTrialSetup {
 // 60 % of the structural limit; docs/pilot-landing.md).
 TouchdownTolerances flare_zone_tolerances();
 
+// The pilot's nominal landing, the flare trials' setup: vehicle v (its pilot, configuration, nominal wind) alone,
+// trimmed on the glideslope at his approach speed (100 m) in the nominal air of its landing — still air on a runway;
+// on the deck, in the deck's axes (inertial), the still air moving over it (deck_landing.hpp's nominal_air).
+FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const TouchdownTolerances& tolerances);
+
 // Throws std::invalid_argument if vehicle 1 has no pilot.
 pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_height, control::FlareThrust law,
                                   double k_y);

@@ -1,0 +1,64 @@
+// The landing on the moving deck (docs/ship-landing.md): the deck's axes, and deploy/scenarios/ship_landing.yaml
+// flown in-process — onto the ship's line by the minimum-time program of SPEC §14, then the autoland in the deck's axes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "landsim/core/rotation.hpp"
+#include "landsim/core/units.hpp"
+#include "landsim/ship/deck_axes.hpp"
+#include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/touchdown_evaluation.hpp"
+
+using namespace landsim;
+
+TEST(DeckAxes, PositionVelocityAndHeadingRelativeToTheMovingLine) {
+  ship::ShipParameters p;
+  p.start = {1000.0, 0.0, 500.0};
+  p.course = 20.0 * units::kDeg;  // nose left of the world X axis
+  p.speed = 10.0;
+  p.approach_bearing = 10.0 * units::kDeg;
+  const ship::ShipState ship = ship::ship_state(p, 5.0);
+  const double psi = 30.0 * units::kDeg;  // the line's heading
+  const Eigen::Vector3d along(std::cos(psi), 0.0, -std::sin(psi)), right(std::sin(psi), 0.0, std::cos(psi));
+  // 2 km behind the touchdown point on the line, 40 m right of it, 300 m up, flying 70 m/s along the line.
+  const Eigen::Vector3d position = ship.touchdown_point - 2000.0 * along + 40.0 * right + Eigen::Vector3d(0, 300, 0);
+  const ship::DeckRelative d = ship::deck_relative(ship, position, 70.0 * along, psi + 0.1);
+  EXPECT_NEAR(d.position.x(), -2000.0, 1e-9);
+  EXPECT_NEAR(d.position.y(), 300.0, 1e-9);
+  EXPECT_NEAR(d.position.z(), 40.0, 1e-9);
+  // The ship's 10 m/s are on its course, 10° off the line: 9.85 m/s of it along, 1.74 m/s to the line's right.
+  EXPECT_NEAR(d.velocity.x(), 70.0 - 10.0 * std::cos(10.0 * units::kDeg), 1e-9);
+  EXPECT_NEAR(d.velocity.z(), -10.0 * std::sin(10.0 * units::kDeg), 1e-9);
+  EXPECT_NEAR(d.heading, 0.1, 1e-12);
+  EXPECT_NEAR(ship::deck_relative(ship, position, Eigen::Vector3d::Zero(), psi + 4.0).heading, 4.0 - 2 * M_PI, 1e-12);
+}
+
+TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
+  const sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
+  std::map<int, double> joined_at;  // deck X where |Z| < 15 m began to hold for good
+  sim::run_in_process(s, [&](const sim::Sample& x) {
+    const sim::Sample d = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
+    if (std::abs(d.x[kZg]) >= 15.0) joined_at.erase(x.vehicle);
+    else if (!joined_at.count(x.vehicle)) joined_at[x.vehicle] = d.x[kXg];
+  });
+  const sim::RunResult r = sim::run_in_process(s, [](const sim::Sample&) {});
+  for (const auto& v : r.vehicles) {
+    const sim::Vehicle& vehicle = s.vehicle(v.vehicle);
+    ASSERT_EQ(v.reason, sim::EndReason::kTouchdown) << vehicle.name << ": " << v.message;
+    const sim::TouchdownReport t = sim::evaluate_touchdown(sim::in_landing_axes(s, vehicle, v.last), s.tolerances);
+    const double ship_moved = (ship::ship_state(*s.ship, v.last.t).touchdown_point - s.ship->start).norm();
+    std::printf("%-26s on the line from X = %.0f m; touchdown t %.1f s, %.1f m past the deck's threshold, Z %.2f m, "
+                "sink %.2f m/s, V %.1f m/s, pitch %.1f deg, heading %.2f deg (the ship moved %.0f m)\n",
+                vehicle.name.c_str(), joined_at.at(v.vehicle), v.last.t, t.past_threshold, t.lateral, t.sink_rate,
+                t.airspeed, t.pitch / units::kDeg, t.heading_error / units::kDeg, ship_moved);
+    for (const auto& line : t.violations) ADD_FAILURE() << vehicle.name << ": " << line;
+    // Joined before X_r (−9 km) less the final turn's overshoot, so that the glideslope is met from below.
+    EXPECT_LT(joined_at.at(v.vehicle), -8000.0) << vehicle.name;
+    EXPECT_LT(std::abs(t.lateral), 2.0) << vehicle.name;
+    EXPECT_LT(std::abs(t.heading_error), 1.0 * units::kDeg) << vehicle.name;  // the wind is down the deck
+    EXPECT_GT(ship_moved, 3000.0) << vehicle.name;  // the deck is not where it was: the axes matter
+  }
+}
