@@ -55,6 +55,9 @@ docs-plots: build
 	rm -f $(BUILD)/docs-runs/ship_guidance.csv
 	LANDSIM_SHIP_GUIDANCE_CSV=$(BUILD)/docs-runs/ship_guidance.csv $(BUILD)/tests/unit/test_control --gtest_filter='ShipLine*'
 	$(PYTHON) docs/tools/plot_ship_guidance.py --tracks $(BUILD)/docs-runs/ship_guidance.csv --out docs/img/ship-guidance.png
+	rm -f $(BUILD)/docs-runs/deck_landing.csv
+	LANDSIM_DECK_LANDING_CSV=$(BUILD)/docs-runs/deck_landing.csv $(BUILD)/tests/unit/test_sim --gtest_filter='DeckLanding.*'
+	$(PYTHON) docs/tools/plot_ship_landing.py --tracks $(BUILD)/docs-runs/deck_landing.csv --out docs/img/ship-landing.png
 	$(LANDSIM) flare-zone deploy/scenarios/pilot_landing.yaml --chart-csv $(BUILD)/docs-runs/flare_zone.csv --chart-points 12
 	$(PYTHON) docs/tools/plot_flare_zone.py --zones $(BUILD)/docs-runs/flare_zone.csv --out docs/img/flare-zone.png
 	$(LANDSIM) takeover-study deploy/scenarios/takeover_study.yaml --csv $(BUILD)/docs-runs/takeover_study.csv

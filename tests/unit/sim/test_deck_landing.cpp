@@ -1,9 +1,13 @@
 // The landing on the moving deck (docs/ship-landing.md): the deck's axes, and deploy/scenarios/ship_landing.yaml
 // flown in-process — onto the ship's line by the minimum-time program of SPEC §14, then the autoland in the deck's axes.
+// With LANDSIM_DECK_LANDING_CSV set, every vehicle's track (world and deck axes) and the ship's go to that file
+// (docs/tools/plot_ship_landing.py).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 
 #include "landsim/core/rotation.hpp"
@@ -39,8 +43,17 @@ TEST(DeckAxes, PositionVelocityAndHeadingRelativeToTheMovingLine) {
 TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
   const sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
   std::map<int, double> joined_at;  // deck X where |Z| < 15 m began to hold for good
+  std::ofstream csv;
+  if (const char* path = std::getenv("LANDSIM_DECK_LANDING_CSV"))
+    csv.open(path), csv << "vehicle,t,x,z,ship_x,ship_z,deck_x,height,deck_z,sink,airspeed\n";
   sim::run_in_process(s, [&](const sim::Sample& x) {
     const sim::Sample d = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
+    if (csv.is_open() && x.step % 50 == 0) {
+      const Eigen::Vector3d ship = ship::ship_state(*s.ship, x.t).touchdown_point;
+      csv << '"' << s.vehicle(x.vehicle).name << "\"," << x.t << ',' << x.x[kXg] << ',' << x.x[kZg] << ',' << ship.x()
+          << ',' << ship.z() << ',' << d.x[kXg] << ',' << x.gear_height << ',' << d.x[kZg] << ',' << -x.climb_rate << ','
+          << x.airspeed << '\n';
+    }
     if (std::abs(d.x[kZg]) >= 15.0) joined_at.erase(x.vehicle);
     else if (!joined_at.count(x.vehicle)) joined_at[x.vehicle] = d.x[kXg];
   });
