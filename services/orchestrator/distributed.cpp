@@ -219,6 +219,8 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     vr.last.x[kPsi] = m.heading();
     vr.last.climb_rate = -m.sink_rate();
     vr.last.airspeed = m.airspeed();
+    vr.approach = {m.peak_load_factor(), m.max_glideslope_deviation(), m.max_lateral_deviation(),
+                   static_cast<long>(m.bank_limit_exceedances())};
     r.vehicles.push_back(vr);
   }
   write_summary(o.out, s, r, wall);

@@ -41,6 +41,10 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
       << x[kZg] << ", \"sink_rate_mps\": " << -v.last.climb_rate << ", \"airspeed_mps\": " << v.last.airspeed
       << ",\n     \"alpha_deg\": " << v.last.alpha / deg << ", \"pitch_deg\": " << x[kTheta] / deg
       << ", \"bank_deg\": " << x[kGamma] / deg << ", \"heading_deg\": " << x[kPsi] / deg;
+    const sim::ApproachSummary& a = v.approach;  // SPEC §15 over the approach, in the landing's axes
+    j << ",\n     \"approach\": {\"peak_load_factor\": " << a.peak_load_factor << ", \"max_glideslope_deviation_m\": "
+      << a.max_glideslope_deviation << ", \"max_lateral_deviation_m\": " << a.max_lateral_deviation
+      << ", \"bank_limit_exceedances\": " << a.bank_limit_exceedances << "}";
     if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15, in the runway's or the moving deck's axes
       const auto t = sim::evaluate_touchdown(sim::in_landing_axes(s, s.vehicle(v.vehicle), v.last), s.tolerances);
       j << ",\n     \"landed_on\": \"" << (s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway")
@@ -70,6 +74,10 @@ std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {
       << std::setprecision(1) << std::setw(9) << x[kTheta] / units::kDeg << std::setw(9) << x[kGamma] / units::kDeg
       << "\n";
     if (!v.message.empty()) o << "    " << v.message << "\n";
+    o << "    approach: peak ny " << std::setprecision(2) << v.approach.peak_load_factor << ", glideslope within "
+      << std::setprecision(1) << v.approach.max_glideslope_deviation << " m (gear 30…300 m), |Z| within "
+      << v.approach.max_lateral_deviation << " m (below 300 m), " << v.approach.bank_limit_exceedances
+      << " frames beyond the bank limit\n";
     if (v.reason == sim::EndReason::kTouchdown) {
       const auto t = sim::evaluate_touchdown(landing, s.tolerances);
       o << "    touchdown " << t.past_threshold << " m past the " << (s.vehicle(v.vehicle).lands_on_deck() ? "deck's " : "")

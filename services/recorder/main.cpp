@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "landsim/sim/csv_writer.hpp"
+#include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/touchdown_evaluation.hpp"
 #include "run.h"
 #include "service_scenario.hpp"
 #include "events.h"
@@ -52,6 +54,7 @@ struct VehicleRecord {
   std::optional<landsim::msg::VehicleEnd> end;
   std::optional<sim::Sample> last;  // the latest joined frame
   bool last_written = false;
+  sim::ApproachMonitor approach;    // of the frames written, as the in-process runner's (SPEC §15)
   bool finished = false;
   std::map<std::string, long> last_step;  // per topic, for gap detection
 };
@@ -170,6 +173,10 @@ int main(int argc, char** argv) try {
                      m.source().c_str(), m.kind().c_str(), m.text().c_str());
     st.clear(), ai.clear(), co.clear(), en.clear(), sh.clear(), ev.clear();
 
+    const auto write_frame = [&](VehicleRecord& r) {
+      r.frames->write(*r.last);
+      r.approach.add(sim::in_landing_axes(s, *r.v, *r.last));
+    };
     // Join frames in order: state k + air k + controls k; the touchdown state with the frame before's inputs.
     for (auto& [id, r] : vehicles) {
       while (!r.finished) {
@@ -183,7 +190,7 @@ int main(int argc, char** argv) try {
           const State x = services::state_of(st_it->second);
           r.last = sim::make_sample(r.v->id, r.next, st_it->second.t(), x, u, a, sim::derive(s, *r.v, x, u, a));
           r.last_written = r.next % s.output_every == 0;
-          if (r.last_written) r.frames->write(*r.last);
+          if (r.last_written) write_frame(r);
           r.states.erase(r.next);
           // Frame k's inputs stay until k + 1 is joined (a touchdown state inside frame k + 1 needs them).
           r.air.erase(inputs - 1);
@@ -193,7 +200,7 @@ int main(int argc, char** argv) try {
         }
         // The vehicle's last frame is joined: the end (which may arrive before or after it) closes the file.
         if (!(r.end && r.last && r.next > r.end->step())) break;
-        if (!r.last_written) r.frames->write(*r.last);
+        if (!r.last_written) write_frame(r);
         r.finished = true;
         const sim::Sample& last = *r.last;
         landsim::msg::Summary m;
@@ -210,6 +217,11 @@ int main(int argc, char** argv) try {
         m.pitch(last.x[kTheta]);
         m.bank(last.x[kGamma]);
         m.heading(last.x[kPsi]);
+        const sim::ApproachSummary& a = r.approach.summary();
+        m.peak_load_factor(a.peak_load_factor);
+        m.max_glideslope_deviation(a.max_glideslope_deviation);
+        m.max_lateral_deviation(a.max_lateral_deviation);
+        m.bank_limit_exceedances(a.bank_limit_exceedances);
         summary.write(m);
       }
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "harness.hpp"
 #include "landsim/sim/scenario.hpp"
@@ -134,6 +135,16 @@ TEST(Distributed, AShipLandingGivesTheInProcessHistoriesAndLandsOnTheDeck) {
     EXPECT_TRUE(read_file(dir + "/distributed" + name) == read_file(dir + "/in-process" + name)) << name;
   }
   const std::string summary = read_file(dir + "/distributed/summary.json");
+  // SPEC §15 over the approach: the recorder's monitor sees what the in-process runner's does.
+  const auto approach_lines = [](const std::string& text) {
+    std::string a;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+      if (l.find("\"approach\"") != std::string::npos) a += l + "\n";
+    return a;
+  };
+  EXPECT_EQ(count(summary, "\"approach\""), 3u) << summary;
+  EXPECT_EQ(approach_lines(summary), approach_lines(read_file(dir + "/in-process/summary.json")));
   EXPECT_EQ(count(summary, "\"landed_on\": \"deck\""), 3u) << summary;
   EXPECT_EQ(count(summary, "\"within_tolerances\": true"), 3u) << summary;
   // Each autoland starts on the line: its first mode change is the hand-over from the ship approach.

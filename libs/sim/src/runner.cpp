@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "landsim/airframe/plant.hpp"
+#include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/touchdown_evaluation.hpp"
 
 namespace landsim::sim {
 
@@ -38,6 +40,7 @@ struct VehicleRun {
   State x;
   bool done = false;
   VehicleResult result;
+  ApproachMonitor monitor;
 
   VehicleRun(const Scenario& scenario, const Vehicle& vehicle)
       : s(scenario), v(vehicle),
@@ -61,7 +64,7 @@ struct VehicleRun {
       finish(EndReason::kEndTime, {}, sink);
       return;
     }
-    if (k % s.output_every == 0) sink(result.last);
+    if (k % s.output_every == 0) record(result.last, sink);
     const airframe::PlantStep next = plant.step(x, u, air.wind, t);
     x = next.x;
     if (next.touchdown) {
@@ -72,10 +75,16 @@ struct VehicleRun {
     }
   }
 
+  void record(const Sample& sample, const SampleSink& sink) {
+    monitor.add(in_landing_axes(s, v, sample));
+    sink(sample);
+  }
+
   void finish(EndReason reason, std::string message, const SampleSink& sink) {
     result.reason = reason;
     result.message = std::move(message);
-    sink(result.last);
+    record(result.last, sink);
+    result.approach = monitor.summary();
     done = true;
   }
 };

@@ -43,13 +43,24 @@ TouchdownReport evaluate_touchdown(const Sample& s, const TouchdownTolerances& t
 }
 
 void ApproachMonitor::add(const Sample& s) {
-  peak_ny_ = std::max(peak_ny_, s.normal_load_factor);
+  a_.peak_load_factor = std::max(a_.peak_load_factor, s.normal_load_factor);
   const double h = s.gear_height;
-  if (h < 300.0) max_lateral_ = std::max(max_lateral_, std::abs(s.x[kZg]));
-  if (h > 30.0 && h < 300.0) {  // on the glideslope, before the flare: the 3° path through the aim point
-    max_glideslope_ = std::max(max_glideslope_, std::abs(s.x[kYg] - nav::glideslope_height(s.x[kXg])));
+  // Established on the localizer / glideslope from the first crossing of its course (the deviation changes sign):
+  // the capture's overshoot and what follows count, the vectoring or ship approach before it does not.
+  const nav::IlsDeviation d = nav::ils_deviation({s.x[kXg], s.x[kYg], s.x[kZg]});
+  const auto crossed = [](double now, std::optional<double>& before) {
+    const bool c = before && (now == 0.0 || (now > 0) != (*before > 0));
+    before = now;
+    return c;
+  };
+  on_localizer_ = crossed(d.localizer, last_localizer_) || on_localizer_;
+  on_glideslope_ = crossed(d.glideslope, last_glideslope_) || on_glideslope_;
+  if (on_localizer_ && h < 300.0) a_.max_lateral_deviation = std::max(a_.max_lateral_deviation, std::abs(s.x[kZg]));
+  if (on_glideslope_ && h > 30.0 && h < 300.0) {  // on the glideslope, before the flare: the 3° path through the aim point
+    a_.max_glideslope_deviation =
+        std::max(a_.max_glideslope_deviation, std::abs(s.x[kYg] - nav::glideslope_height(s.x[kXg])));
   }
-  if (std::abs(s.x[kGamma]) > control::bank_limit(h) * 1.001) ++bank_exceedances_;
+  if (std::abs(s.x[kGamma]) > control::bank_limit(h) * 1.001) ++a_.bank_limit_exceedances;
 }
 
 }  // namespace landsim::sim

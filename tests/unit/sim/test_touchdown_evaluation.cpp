@@ -58,7 +58,10 @@ TEST(TouchdownEvaluation, TheMonitorSeesGlideslopeDeviationLoadFactorAndBankLimi
   sim::Sample s = good();
   s.x[kXg] = -2000;
   s.gear_height = 100;
-  s.x[kYg] = 2000 * std::tan(3 * units::kDeg) + 4;  // 4 m above the glideslope
+  s.x[kYg] = 2000 * std::tan(3 * units::kDeg) - 30;  // 30 m below the glideslope, not yet captured: not counted
+  m.add(s);
+  EXPECT_EQ(m.max_glideslope_deviation(), 0);
+  s.x[kYg] = 2000 * std::tan(3 * units::kDeg) + 4;  // crossed it: 4 m above the glideslope
   s.normal_load_factor = 1.2;
   s.x[kGamma] = 40 * units::kDeg;  // F(100 m) = 30°
   m.add(s);

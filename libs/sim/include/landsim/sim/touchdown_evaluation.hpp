@@ -2,6 +2,7 @@
 // SPEC §15: the touchdown state against configurable tolerances (scenario key `tolerances:`, docs/touchdown.md for
 // the sources of the defaults), and the approach monitored on the way down: the deviations from the desired path,
 // the peak load factor, the bank-limit exceedances of SPEC §7.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,18 +20,23 @@ struct TouchdownReport {
 // The heading error is ψ itself (the runway is the X axis of the landing axes).
 TouchdownReport evaluate_touchdown(const Sample& touchdown, const TouchdownTolerances& tolerances);
 
-// Over the approach (SPEC §15): fed every sample of one vehicle.
+// Over the approach (SPEC §15): fed every recorded sample of one vehicle, in the axes of its landing
+// (deck_landing.hpp's in_landing_axes). The lateral deviation counts from the first crossing of the localizer
+// course, the glideslope deviation from the first crossing of the glideslope: the deviations of the final approach,
+// the captures' overshoots included, not those of the vectoring or the ship approach before.
 class ApproachMonitor {
  public:
   void add(const Sample& s);
-  double peak_load_factor() const { return peak_ny_; }
-  double max_glideslope_deviation() const { return max_glideslope_; }  // |h − h_glideslope|, m, gear 30…300 m
-  double max_lateral_deviation() const { return max_lateral_; }        // |Z|, m, gear below 300 m
-  int bank_limit_exceedances() const { return bank_exceedances_; }     // frames with |γ| > F(H)
+  double peak_load_factor() const { return a_.peak_load_factor; }
+  double max_glideslope_deviation() const { return a_.max_glideslope_deviation; }
+  double max_lateral_deviation() const { return a_.max_lateral_deviation; }
+  long bank_limit_exceedances() const { return a_.bank_limit_exceedances; }
+  const ApproachSummary& summary() const { return a_; }
 
  private:
-  double peak_ny_ = 0, max_glideslope_ = 0, max_lateral_ = 0;
-  int bank_exceedances_ = 0;
+  ApproachSummary a_;
+  bool on_localizer_ = false, on_glideslope_ = false;
+  std::optional<double> last_localizer_, last_glideslope_;  // the previous sample's εk, εr
 };
 
 }  // namespace landsim::sim
