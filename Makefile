@@ -5,7 +5,7 @@ SCENARIO ?= deploy/scenarios/demo.yaml
 OUT      ?= runs/demo
 PYTHON   ?= /usr/bin/python3   # Debian's, with python3-matplotlib (deploy/install-deps)
 
-.PHONY: deps configure build test demo bench clean docs-plots
+.PHONY: deps configure build test demo demo-ship bench clean docs-plots
 
 deps:
 	deploy/install-deps
@@ -21,6 +21,10 @@ test: build
 
 demo: build
 	$(BUILD)/bin/landsim run $(SCENARIO) --out $(OUT)
+
+# The landing on the moving deck (docs/ship-landing.md): three variants, the ship service, about 75 s.
+demo-ship: build
+	$(BUILD)/bin/landsim run deploy/scenarios/ship_landing.yaml --out runs/ship_landing
 
 bench: build
 	$(BUILD)/tests/bench/bench_plant
