@@ -42,6 +42,12 @@ Autoland::Autoland(const AutopilotDesign& design, const AutolandSettings& settin
       vertical_(design.k_h, settings.ils, settings.flare),
       trim_rudder_(trim[kRudder]) {}
 
+void Autoland::align(const Controls& flown, Controls& u) {
+  holds_.align_throttle(flown[kThrottle]);
+  pitch_.align_elevator(u[kElevator], flown[kElevator]);
+  u[kThrottle] = flown[kThrottle], u[kElevator] = flown[kElevator];
+}
+
 void Autoland::enter(AutolandMode next, double t) {
   changes_.push_back({t, mode_, next});
   mode_ = next;

@@ -28,4 +28,8 @@ double LongitudinalAutopilot::elevator(const LongitudinalMeasurement& m, std::op
   return elevator;
 }
 
+void LongitudinalAutopilot::align_elevator(double given, double flown) {
+  if (d_.k_integral_ny != 0.0) integral_ += (given - flown) / d_.k_integral_ny;  // δB = δB0 − (… + kи ∫)
+}
+
 }  // namespace landsim::control

@@ -30,6 +30,9 @@ airframe::Environment trim_environment(const Scenario& s, const Vehicle& v) {
   return env;
 }
 
+// The deck landing's hand-over from the ship approach waits for the wings to be level (docs/ship-landing.md).
+constexpr double kHandoverBank = 2.0 * units::kDeg, kHandoverRollRate = 0.5 * units::kDeg;
+
 }  // namespace
 
 ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s), vehicle_(v), last_(v.initial_controls) {
@@ -91,22 +94,27 @@ Controls ControlSource::step(double t, const State& x, const atmosphere::AirData
     measured = control::AutolandMeasurement{t, x, e.xdot.segment<3>(kXg), e.airspeed, e.alpha_fuselage, e.beta,
                                             e.normal_load_factor, airframe::main_gear_height(x, scenario_.aircraft)};
   }
+  bool handover = false;
   if (ship_line_ && !autoland_) {  // SPEC §14: onto the moving line
     const Eigen::Vector3d& velocity = measured->ground_velocity;
     const control::HorizontalMotion motion{{x[kXg], x[kZg]}, {velocity.x(), velocity.z()}};
     const double bank = ship_line_->bank_command(t, motion, ship::ship_state(*scenario_.ship, t), {air.wind.x(), air.wind.z()});
-    u = bank_flight_->controls({x, measured->airspeed, measured->alpha, velocity.y()}, measured->beta, bank);
-    if (autoland_plan_ && ship_line_->mode() == control::ShipLineMode::kTracking) {
-      // On the line: the autoland lands on the deck from here (the line-tracking law it starts with is the ship
-      // guidance's own, lateral_guidance's line_capture_bank). Its loops keep the level-flight trim they were
-      // designed at (the elevator and ny of the turn just flown are no trim); the autothrottle starts from the lever.
-      Controls trim = vehicle_.initial_controls;
-      trim[kThrottle] = last_[kThrottle];
-      autoland_.emplace(autoland_plan_->design, autoland_plan_->settings, trim, autoland_plan_->ny_trim, scenario_.frame);
+    handover = autoland_plan_ && ship_line_->mode() == control::ShipLineMode::kTracking &&
+               std::abs(x[kGamma]) < kHandoverBank && std::abs(x[kWx]) < kHandoverRollRate;
+    if (handover) {
+      // On the line, wings level: the autoland lands on the deck from here, bumpless. Its bank law is the ship
+      // guidance's tracking law (lateral_guidance's line_capture_bank) and it goes on with the roll channel flown;
+      // its pitch loop and autothrottle start from the trim they were designed at, aligned to the controls flown.
+      autoland_.emplace(autoland_plan_->design, autoland_plan_->settings, vehicle_.initial_controls,
+                        autoland_plan_->ny_trim, scenario_.frame);
+      autoland_->continue_roll(bank_flight_->roll_channel());
+    } else {
+      u = bank_flight_->controls({x, measured->airspeed, measured->alpha, velocity.y()}, measured->beta, bank);
     }
   }
   if (measured && vehicle_.lands_on_deck()) measured = in_deck_axes(*measured, ship::ship_state(*scenario_.ship, t));
   if (autoland_) u = autoland_->step(*measured);
+  if (handover) autoland_->align(last_, u);
   if (holds_) {
     const auto a = airframe::air_relative<double>(x, air.wind);
     control::Measurement m;

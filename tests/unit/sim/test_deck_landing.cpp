@@ -43,10 +43,11 @@ TEST(DeckAxes, PositionVelocityAndHeadingRelativeToTheMovingLine) {
 TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
   const sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
   std::map<int, double> joined_at;  // deck X where |Z| < 15 m began to hold for good
+  std::map<int, Controls> last_u, largest_step;  // the largest control step from frame to frame, before the glideslope
   std::ofstream csv;
   if (const char* path = std::getenv("LANDSIM_DECK_LANDING_CSV"))
     csv.open(path), csv << "vehicle,t,x,z,ship_x,ship_z,deck_x,height,deck_z,sink,airspeed\n";
-  sim::run_in_process(s, [&](const sim::Sample& x) {
+  const sim::RunResult r = sim::run_in_process(s, [&](const sim::Sample& x) {
     const sim::Sample d = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
     if (csv.is_open() && x.step % 50 == 0) {
       const Eigen::Vector3d ship = ship::ship_state(*s.ship, x.t).touchdown_point;
@@ -54,10 +55,14 @@ TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
           << ',' << ship.z() << ',' << d.x[kXg] << ',' << x.gear_height << ',' << d.x[kZg] << ',' << -x.climb_rate << ','
           << x.airspeed << '\n';
     }
+    if (last_u.count(x.vehicle) && d.x[kXg] < -6500.0) {  // the program, the hand-over, the line (not the capture)
+      Controls& m = largest_step.try_emplace(x.vehicle, Controls::Zero()).first->second;
+      m = m.cwiseMax((x.u - last_u.at(x.vehicle)).cwiseAbs());
+    }
+    last_u[x.vehicle] = x.u;
     if (std::abs(d.x[kZg]) >= 15.0) joined_at.erase(x.vehicle);
     else if (!joined_at.count(x.vehicle)) joined_at[x.vehicle] = d.x[kXg];
   });
-  const sim::RunResult r = sim::run_in_process(s, [](const sim::Sample&) {});
   for (const auto& v : r.vehicles) {
     const sim::Vehicle& vehicle = s.vehicle(v.vehicle);
     ASSERT_EQ(v.reason, sim::EndReason::kTouchdown) << vehicle.name << ": " << v.message;
@@ -73,5 +78,14 @@ TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
     EXPECT_LT(std::abs(t.lateral), 2.0) << vehicle.name;
     EXPECT_LT(std::abs(t.heading_error), 1.0 * units::kDeg) << vehicle.name;  // the wind is down the deck
     EXPECT_GT(ship_moved, 3000.0) << vehicle.name;  // the deck is not where it was: the axes matter
+    // The hand-over from the ship approach to the autoland is bumpless: no control steps more than the bank
+    // program's own reversals make it (aileron 0.72°) from one frame to the next.
+    const Controls& step = largest_step.at(v.vehicle);
+    std::printf("    largest step per frame before the glideslope: dT %.4f, dB %.3f deg, dH %.3f deg, dA %.3f deg\n",
+                step[kThrottle], step[kElevator] / units::kDeg, step[kRudder] / units::kDeg, step[kAileron] / units::kDeg);
+    EXPECT_LT(step[kThrottle], 0.005) << vehicle.name;
+    EXPECT_LT(step[kElevator], 0.1 * units::kDeg) << vehicle.name;
+    EXPECT_LT(step[kRudder], 0.5 * units::kDeg) << vehicle.name;
+    EXPECT_LT(step[kAileron], 1.0 * units::kDeg) << vehicle.name;
   }
 }

@@ -52,6 +52,12 @@ class Autoland {
            double frame);
   Controls step(const AutolandMeasurement& m);
   AutolandMode mode() const { return mode_; }
+  // A bumpless hand-over to the autoland (the deck landing's, from the ship approach on the line): before its first
+  // step it goes on with the roll channel flown until then (the same design and bank law: no jump in the aileron);
+  // after it, the controls it gave are aligned to those flown — the autothrottle's integral to the lever
+  // (Holds::align_throttle), the pitch loop's to the elevator — and `u` set to them.
+  void continue_roll(const RollChannel& flown) { roll_ = flown; }
+  void align(const Controls& flown, Controls& u);
   // The transitions since the last call.
   std::vector<ModeChange> take_mode_changes();
 

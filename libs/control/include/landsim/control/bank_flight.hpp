@@ -14,6 +14,8 @@ class BankFlight {
 
   // The controls of this frame from the measurement, the sideslip (rad) and the bank command (rad); advances the loops.
   Controls controls(const Measurement& m, double beta, double bank_command);
+  // The roll channel's state, for a hand-over to another law that goes on with it (the deck landing's autoland).
+  const RollChannel& roll_channel() const { return roll_; }
 
  private:
   Holds holds_;

@@ -35,6 +35,8 @@ class LongitudinalAutopilot {
   // The elevator δB for step k; advances the integral to k + 1. Exactly one of height / climb_rate commands.
   double elevator(const LongitudinalMeasurement& m, std::optional<double> height_command,
                   std::optional<double> climb_rate_command = std::nullopt, double climb_rate_command_rate = 0.0);
+  // A bumpless hand-over: the ny integral shifted so that the last step's elevator `given` would have been `flown`.
+  void align_elevator(double given, double flown);
 
  private:
   AutopilotDesign d_;
