@@ -57,6 +57,10 @@ docs-plots: build
 	$(PYTHON) docs/tools/plot_ship_guidance.py --tracks $(BUILD)/docs-runs/ship_guidance.csv --out docs/img/ship-guidance.png
 	$(LANDSIM) flare-zone deploy/scenarios/pilot_landing.yaml --chart-csv $(BUILD)/docs-runs/flare_zone.csv --chart-points 12
 	$(PYTHON) docs/tools/plot_flare_zone.py --zones $(BUILD)/docs-runs/flare_zone.csv --out docs/img/flare-zone.png
+	LANDSIM_GLIDESLOPE_CAPTURE_CSV=$(BUILD)/docs-runs/glideslope_capture.csv $(BUILD)/tests/unit/test_sim \
+	  --gtest_filter='AnthropocentricCapture.*'
+	$(PYTHON) docs/tools/plot_glideslope_capture.py --captures $(BUILD)/docs-runs/glideslope_capture.csv \
+	  --out docs/img/glideslope-capture.png
 	$(LANDSIM) takeover-study deploy/scenarios/takeover_study.yaml --csv $(BUILD)/docs-runs/takeover_study.csv
 	$(PYTHON) docs/tools/plot_takeover.py --study $(BUILD)/docs-runs/takeover_study.csv --out docs/img/takeover-study.png
 	$(PYTHON) docs/tools/plot_airframe.py --runs $(BUILD)/docs-runs --modes $(BUILD)/docs-runs/modes_condition2.csv \

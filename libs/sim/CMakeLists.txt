@@ -3,4 +3,4 @@ add_library(landsim_sim src/quantity.cpp src/fields.cpp src/aircraft_file.cpp sr
                        src/flare_trial.cpp src/desired_trajectory.cpp
                        src/takeover_study.cpp src/deck_landing.cpp)
 target_include_directories(landsim_sim PUBLIC include)
-target_link_libraries(landsim_sim PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship yaml-cpp)
+target_link_libraries(landsim_sim PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship landsim_optim yaml-cpp)

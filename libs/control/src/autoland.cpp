@@ -39,7 +39,7 @@ Autoland::Autoland(const AutopilotDesign& design, const AutolandSettings& settin
       pitch_(design, trim[kElevator], ny_trim, frame),
       roll_(design.roll, trim[kAileron], frame),
       lateral_(lateral_params(settings), settings.ils),
-      vertical_(design.k_h, settings.ils, settings.flare),
+      vertical_(design.k_h, settings.ils, settings.flare, settings.capture),
       trim_rudder_(trim[kRudder]) {}
 
 void Autoland::enter(AutolandMode next, double t) {
@@ -63,9 +63,11 @@ Controls Autoland::step(const AutolandMeasurement& m) {
       std::clamp(lateral_.bank_command({m.t, x[kPsi], x[kZg], v.z(), v.x(), ground_speed, m.airspeed, dev}), -limit, limit);
   if (mode_ == AutolandMode::kVectoring && lateral_.mode() == LateralMode::kCapture)
     enter(AutolandMode::kLocalizerCapture, m.t);
-  // The glideslope is captured from below once the localizer is in its linear zone.
+  // The glideslope is captured from below once the localizer is in its linear zone: when the beam comes down to
+  // the aircraft, or (SPEC §13) where the pilot's capture path begins.
+  const bool capture_due = s_.capture ? x[kXg] >= s_.capture->start() : dev.glideslope >= 0.0;
   if (mode_ == AutolandMode::kLocalizerCapture && std::abs(dev.localizer) < s_.ils.localizer_linear_zone &&
-      dev.glideslope >= 0.0)
+      capture_due)
     enter(AutolandMode::kGlideslopeTrack, m.t);
 
   Controls u = holds_.step({x, m.airspeed, m.alpha, v.y()});

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace landsim::control {
 
-VerticalGuidance::VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare)
-    : k_h_(k_h), ils_(ils), flare_(flare) {}
+VerticalGuidance::VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare,
+                                   std::optional<CapturePath> capture)
+    : k_h_(k_h), ils_(ils), flare_(flare), capture_(std::move(capture)),
+      mode_(capture_ ? VerticalMode::kCapture : VerticalMode::kGlideslope) {}
 
 double flare_throttle(const FlareLaw& law, double start, double gear_height, double flare_height, double climb_rate,
                       bool& idle_latched) {
@@ -22,6 +25,15 @@ double flare_throttle(const FlareLaw& law, double start, double gear_height, dou
 }
 
 double VerticalGuidance::climb_rate_command(const VerticalInput& in) {
+  if (mode_ == VerticalMode::kCapture && in.x >= capture_->end()) {
+    mode_ = VerticalMode::kGlideslope;
+    command_rate_ = 0.0;
+  }
+  if (mode_ == VerticalMode::kCapture) {  // SPEC §13: the pilot's capture path, in the flare profile's form
+    const CapturePath::Point p = capture_->at(in.x);
+    command_rate_ = p.curvature * in.ground_speed * in.ground_speed;  // d²H_path/dt² at constant Ẋg
+    return p.slope * in.ground_speed + k_h_ * (p.height - in.height);
+  }
   if (mode_ == VerticalMode::kGlideslope && in.gear_height <= flare_.height) {
     mode_ = VerticalMode::kFlare;
     flare_start_ = in.t;

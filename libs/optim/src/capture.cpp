@@ -128,10 +128,12 @@ void validate(const CaptureProblem& p, const Eigen::VectorXd& theta) {
 }  // namespace
 
 CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airframe::Configuration& configuration,
-                                  const State& x0, double tf, int intervals, const CriterionWeights& weights) {
+                                  const State& x0, double tf, int intervals, const CriterionWeights& weights,
+                                  atmosphere::DensityModel density) {
   CaptureProblem p;
   p.aircraft = &aircraft;
   p.configuration = &configuration;
+  p.environment.density = density;
   p.x0 = x0;
   p.grid = {tf, intervals};
   p.criterion.k = weights;
@@ -139,6 +141,7 @@ CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airf
   req.airspeed = x0.head<3>().norm();
   req.flight_path = -p.criterion.ils.glideslope_angle;
   req.height = x0[kYg];
+  req.environment = p.environment;
   p.criterion.trim = airframe::trim(aircraft, configuration, req).u;
   return p;
 }

@@ -1,6 +1,10 @@
 #include "landsim/sim/desired_trajectory.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "landsim/airframe/trim.hpp"
 
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/flare_trial.hpp"
@@ -37,6 +41,61 @@ PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v) {
   f.touchdown_sink = t.sink_rate;
   f.touchdown_past_threshold = t.past_threshold;
   return f;
+}
+
+PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead) {
+  if (!v.autoland) throw std::invalid_argument(v.name + ": the pilot's glideslope capture needs the vehicle's 'autoland'");
+  const control::AutolandSettings& a = *v.autoland;
+  const auto& aircraft = s.aircraft;
+  const auto& configuration = s.config(v);
+  // The nominal capture state: level at the held altitude, on the localizer, `lead` before the beam comes down to it.
+  airframe::TrimRequest level;
+  level.airspeed = a.approach_speed;
+  level.height = a.altitude;
+  level.x = a.ils.glideslope_x - a.altitude / std::tan(a.ils.glideslope_angle) - lead;
+  level.environment.density = s.atmosphere.density_model;
+  PilotCapture c;
+  c.lead = lead;
+  const State x0 = airframe::trim(aircraft, configuration, level, s.model).x;
+  // SPEC §11 with the identified criterion, the deviations measured from the autoland's own ILS.
+  c.problem = optim::glideslope_capture(aircraft, configuration, x0, 30.0, 10,
+                                        optim::CriterionWeights::seed_with_load_penalty(), s.atmosphere.density_model);
+  c.problem.model = s.model;
+  c.problem.criterion.ils = a.ils;
+  optim::GradientOptions o;
+  o.metric_update = optim::Metric::kQuasiNewton;
+  o.max_iterations = 300;
+  c.solution = optim::minimize_capture(c.problem, c.problem.grid.constant(c.problem.criterion.trim), o);
+  if (c.solution.status != optim::GradientStatus::kConverged)
+    throw std::runtime_error(v.name + ": the pilot's glideslope capture (SPEC §11) did not converge in " +
+                             std::to_string(c.solution.history.size() - 1) + " iterations");
+  // His path, sampled every 0.1 s: height and slope Ẏg/Ẋg of the centre of mass over Xg.
+  for (const auto& p : optim::simulate_capture(c.problem, c.solution.theta, 300)) {
+    const State xdot = airframe::derivative<double>(p.x, p.u, c.problem.environment, aircraft, configuration, s.model);
+    c.path.x.push_back(p.x[kXg]);
+    c.path.height.push_back(p.x[kYg]);
+    c.path.slope.push_back(xdot[kYg] / xdot[kXg]);
+  }
+  c.end_offset = c.path.height.back() - nav::glideslope_height(c.path.end(), a.ils);
+  return c;
+}
+
+PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v) {
+  // The path's shape hardly depends on where it starts (the terminal cost is light, docs/pilot-landing.md), so the
+  // offset at tf falls almost linearly with the lead (by ≈ tan θгл): a secant iteration on it.
+  PilotCapture before = pilot_capture_from(s, v, 500.0);
+  PilotCapture c = pilot_capture_from(s, v, 1000.0);
+  int solves = 2;
+  while (std::abs(c.end_offset) > 0.1) {
+    if (solves == 8 || c.end_offset == before.end_offset)
+      throw std::runtime_error(v.name + ": no capture start found from which the pilot's capture ends on the glideslope");
+    const double lead = c.lead - c.end_offset * (c.lead - before.lead) / (c.end_offset - before.end_offset);
+    before = std::move(c);
+    c = pilot_capture_from(s, v, lead);
+    ++solves;
+  }
+  c.solves = solves;
+  return c;
 }
 
 }  // namespace landsim::sim

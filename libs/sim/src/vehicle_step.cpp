@@ -51,7 +51,10 @@ ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s)
     const double ny = airframe::evaluate<double>(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v),
                                                  s.model).normal_load_factor;
     control::AutolandSettings settings = *v.autoland;
-    if (v.anthropocentric) settings.flare = anthropocentric_flare(s, v).law;  // SPEC §13: the pilot's flare
+    if (v.anthropocentric) {  // SPEC §13: the pilot's flare, and on a runway his glideslope capture
+      settings.flare = anthropocentric_flare(s, v).law;
+      if (!v.lands_on_deck()) settings.capture = anthropocentric_capture(s, v).path;
+    }
     settings.on_localizer = v.lands_on_deck();
     autoland_plan_.emplace(AutolandPlan{control::design_autopilot(lin, v.initial_state), settings, ny});
     if (!v.lands_on_deck()) autoland_.emplace(autoland_plan_->design, settings, v.initial_controls, ny, s.frame);

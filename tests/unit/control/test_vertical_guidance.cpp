@@ -75,3 +75,31 @@ TEST(VerticalGuidance, GlideslopeAndFlareToTouchdownOnTheNonlinearAircraft) {
   EXPECT_LT(x[kXg], 700.0);           // nor long
   EXPECT_GT(x[kTheta], 0.0);          // main gear first
 }
+
+// SPEC §13: the capture path's interpolation and the capture mode's command, Vy = (dH/dXg)·Ẋg + k_H (H_path − H),
+// with d²H/dXg²·Ẋg² as the command rate, until the path's end; then the glideslope law.
+TEST(VerticalGuidance, CapturePathModeFliesThePathThenTheGlideslope) {
+  const control::CapturePath path{{-1000, -900, -800}, {450, 448, 443}, {0.0, -0.03, -0.05}};
+  const auto mid = path.at(-950);
+  EXPECT_DOUBLE_EQ(mid.height, 449);
+  EXPECT_DOUBLE_EQ(mid.slope, -0.015);
+  EXPECT_DOUBLE_EQ(mid.curvature, -0.03 / 100);
+  EXPECT_DOUBLE_EQ(path.at(-2000).height, 450);  // held at the ends, no curvature there
+  EXPECT_DOUBLE_EQ(path.at(-2000).curvature, 0);
+  EXPECT_DOUBLE_EQ(path.at(0).slope, -0.05);
+
+  const nav::IlsGeometry ils;
+  const double k_h = 0.2, v = 70;
+  control::VerticalGuidance guidance(k_h, ils, {}, path);
+  EXPECT_EQ(guidance.mode(), control::VerticalMode::kCapture);
+  const auto input = [&](double x, double h) {
+    return control::VerticalInput{0, x, v, h, h, 0, nav::ils_deviation({x, h, 0}, ils)};
+  };
+  EXPECT_DOUBLE_EQ(guidance.climb_rate_command(input(-950, 448)), -0.015 * v + k_h * 1.0);
+  EXPECT_DOUBLE_EQ(guidance.climb_rate_command_rate(), -0.03 / 100 * v * v);
+  const double on_glideslope = guidance.climb_rate_command(input(-790, nav::glideslope_height(-790, ils)));
+  EXPECT_EQ(guidance.mode(), control::VerticalMode::kGlideslope);
+  EXPECT_NEAR(on_glideslope, -v * std::tan(ils.glideslope_angle), 1e-9);
+  EXPECT_DOUBLE_EQ(guidance.climb_rate_command_rate(), 0);
+  EXPECT_THROW(control::CapturePath{}.at(0), std::logic_error);
+}

@@ -4,6 +4,8 @@
 // altitude, once the localizer is captured), glideslope tracking, flare (from the flare height: exponential
 // profile, throttle by the law R1…R4 of SPEC §10), touchdown — every transition reported as an event. Elevator from the trajectory
 // autopilot (H or Vy mode), aileron from the roll channel, throttle and yaw damper from the holds.
+// With a capture path (SPEC §13, the anthropocentric autoland), the glideslope capture is the pilot's: it starts
+// where the path starts (Xg, once the localizer is captured) and follows the path onto the glideslope.
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@ struct AutolandSettings {
   double approach_speed = 72;    // m/s, the autothrottle's target until the flare
   double k_sideslip = 2.0;       // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
   FlareLaw flare;
+  std::optional<CapturePath> capture;  // the pilot's glideslope capture; none: from the beam (conventional)
   nav::IlsGeometry ils;
   bool on_localizer = false;     // started on the course: localizer capture from the first step (the deck landing)
 };

@@ -1,18 +1,21 @@
 #pragma once
 // SPEC §5 (the loops flying the nonlinear plant): the vertical guidance that feeds the trajectory autopilot's Vy
 // loop — glideslope tracking (Vy command from the glideslope deviation εr, with the glideslope's own descent rate
-// as feedforward) and the flare (following an exponential height profile down to touchdown).
+// as feedforward) and the flare (following an exponential height profile down to touchdown); before the glideslope,
+// when given one, the anthropocentric capture path of SPEC §13 (capture_path.hpp):
+//   capture: Vy_cmd = (dH_path/dXg)·Ẋg + k_H (H_path(Xg) − H), until Xg reaches the path's end.
 //   glideslope: Vy_cmd = −V_x tg θгл + k_H ΔH,  ΔH = −d_GS tg εr   (d_GS the range to the glideslope antenna)
 //   flare, from the gear height H_f at t_f: H_cmd(t) = (H_f + H_c) e^{−(t − t_f)/τ} − H_c, with τ = (H_f + H_c)/|Vy_f|
 //   (the profile starts tangent to the path flown) and H_c = v_td H_f / (|Vy_f| − v_td) (it reaches the ground at the
 //   sink rate v_td); Vy_cmd = dH_cmd/dt + k_H (H_cmd − H).
 #include <optional>
 
+#include "landsim/control/capture_path.hpp"
 #include "landsim/nav/ils.hpp"
 
 namespace landsim::control {
 
-enum class VerticalMode { kGlideslope, kFlare };
+enum class VerticalMode { kCapture, kGlideslope, kFlare };
 
 // SPEC §10, [A] §3: the thrust in the flare. R1 throttle proportional to height (from its flare-start value down
 // to idle on the ground), R2 held at its flare-start value, R3 idle, R4 held until the flight-path angle becomes
@@ -41,10 +44,12 @@ struct VerticalInput {
 
 class VerticalGuidance {
  public:
-  VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare);
+  // With a capture path, the guidance starts on it (kCapture) and goes to the glideslope at its end.
+  VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare, std::optional<CapturePath> capture = std::nullopt);
   // The climb-rate command for the Vy loop; switches to the flare when the gear height reaches the flare height.
   double climb_rate_command(const VerticalInput& in);
-  // The rate of the last command's profile part (d²H_cmd/dt² in the flare, 0 on the glideslope): the feedforward
+  // The rate of the last command's profile part (d²H_cmd/dt² on the capture path and in the flare, 0 on the
+  // glideslope): the feedforward
   // of the Vy loop.
   double climb_rate_command_rate() const { return command_rate_; }
   VerticalMode mode() const { return mode_; }
@@ -54,6 +59,7 @@ class VerticalGuidance {
   double k_h_;
   nav::IlsGeometry ils_;
   FlareLaw flare_;
+  std::optional<CapturePath> capture_;
   VerticalMode mode_ = VerticalMode::kGlideslope;
   std::optional<double> flare_start_;
   double tau_ = 0, h_c_ = 0, h_f_ = 0, command_rate_ = 0;

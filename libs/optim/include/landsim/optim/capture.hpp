@@ -39,11 +39,12 @@ struct CaptureProblem {
 };
 
 // The capture problem from x0 with the seed's weights: the balance controls δT0…δэ0 are the trim of the aircraft on
-// a 3° glide path at x0's ground speed |V| and height, in still air (docs/optimization.md). Throws what
-// airframe::trim throws when no such trim exists.
+// a 3° glide path at x0's ground speed |V| and height, in still air of the environment's density law
+// (docs/optimization.md). Throws what airframe::trim throws when no such trim exists.
 CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airframe::Configuration& configuration,
                                   const State& x0, double tf, int intervals,
-                                  const CriterionWeights& weights = CriterionWeights{});
+                                  const CriterionWeights& weights = CriterionWeights{},
+                                  atmosphere::DensityModel density = atmosphere::DensityModel::kSeedLaw);
 
 using ConstraintJacobian = Eigen::Matrix<double, kConstraintSize, Eigen::Dynamic>;
 
