@@ -1,6 +1,7 @@
 #include "landsim/sim/takeover_study.hpp"
 
 #include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/desired_trajectory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,8 +43,9 @@ std::vector<TakeoverOutcome> takeover_study(const Scenario& s, const std::vector
                                             double window) {
   std::vector<TakeoverOutcome> out;
   const long window_steps = std::lround(window / s.frame);
-  for (const Vehicle& v : s.vehicles) {
+  for (Vehicle v : s.vehicles) {
     if (!v.pilot || !v.autoland) continue;
+    if (v.anthropocentric && !v.lands_on_deck()) v.pilot_capture = anthropocentric_capture(s, v).path;  // once for all
     Vehicle automatic = v;
     automatic.takeover.reset();
     const History reference = fly(s, automatic);

@@ -53,7 +53,7 @@ ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s)
     control::AutolandSettings settings = *v.autoland;
     if (v.anthropocentric) {  // SPEC §13: the pilot's flare, and on a runway his glideslope capture
       settings.flare = anthropocentric_flare(s, v).law;
-      if (!v.lands_on_deck()) settings.capture = anthropocentric_capture(s, v).path;
+      if (!v.lands_on_deck()) settings.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v).path;
     }
     settings.on_localizer = v.lands_on_deck();
     autoland_plan_.emplace(AutolandPlan{control::design_autopilot(lin, v.initial_state), settings, ny});
