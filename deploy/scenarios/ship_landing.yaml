@@ -9,14 +9,14 @@ configuration: landing_flaps30
 frame: 0.01 s
 runway_heading: 0 deg
 atmosphere:
-  wind: {speed: 10 kt, direction: 35 deg, convention: meteorological}   # down the angled deck (see below)
+  wind: {speed: 10 kt, direction: 334.5 deg, convention: meteorological}   # down the angled deck (see below)
 ship:
   x: 0 m
   z: 0 m
   course: 0 deg
   speed: 12 m/s
   drift: 2 deg
-  approach_bearing: -9 deg      # an angled deck: the line 9° to the right of the centreline
+  approach_bearing: 9 deg       # an angled deck: the line 9° to port of the centreline, as carriers have it
 vehicles:
   - name: conventional
     initial:
@@ -37,9 +37,13 @@ vehicles:
       airspeed: 140 kt
   - name: anthropocentric, takeover
     initial:
-      trim: {airspeed: 140 kt, height: 300 m, x: -12000 m, z: 3000 m, heading: 30 deg}
+      trim: {airspeed: 140 kt, height: 300 m, x: -10000 m, z: 3000 m, heading: 30 deg}   # X_r binds: it goes round
     ship_approach: *approach
     autoland: *anthropocentric
     pilot: *pilot
     takeover: {height: 27.2 m}    # the pilot's own flare height on this deck
+# The deck: the 747 is the aircraft we model, so a notional deck of its size — the ramp 300 m before the touchdown
+# point, a landing area 60 m wide (half of it less half the main-gear track) whose touchdown zone runs 100…700 m past
+# the ramp. Stopping on it is not modelled (docs/ship-landing.md).
+tolerances: {threshold_x: -300 m, min_past_threshold: 100 m, max_past_threshold: 700 m, max_lateral: 24 m}
 end: {time: 400 s, touchdown: true}

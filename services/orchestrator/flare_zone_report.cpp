@@ -35,6 +35,7 @@ void print_zone(const pilot::FlareZone& z) {
 int flare_zone_report(const std::string& scenario_file, const std::string& chart_csv, int chart_points,
                       std::optional<int> vehicle) {
   sim::FlareTrialSetup setup{sim::load_scenario(scenario_file), sim::flare_zone_tolerances()};
+  if (!vehicle && setup.scenario.vehicles.front().lands_on_deck()) vehicle = 1;  // its trim is no glideslope's
   if (vehicle) {  // that vehicle's pilot in the nominal air of its landing (on the deck: the ship's air over it)
     if (*vehicle < 1 || *vehicle > static_cast<int>(setup.scenario.vehicles.size()))
       throw std::invalid_argument(scenario_file + ": there is no vehicle " + std::to_string(*vehicle));

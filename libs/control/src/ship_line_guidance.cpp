@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "landsim/control/lateral_guidance.hpp"
+#include "landsim/ship/deck_axes.hpp"
 
 namespace landsim::control {
 
@@ -33,9 +34,9 @@ int commanded_segment(const guidance::BankProgram& program, double time_scale, d
 
 LineRelativeState relative_to_line(const HorizontalMotion& aircraft, const ship::ShipState& ship,
                                    const Eigen::Vector2d& wind) {
-  // The line's unit vectors in (Xg, Zg): along the approach heading ψ_L (SPEC §0: (cos ψ, −sin ψ)) and to its right.
-  const double psi_line = ship.approach_heading;
-  const Eigen::Vector2d along(std::cos(psi_line), -std::sin(psi_line)), right(std::sin(psi_line), std::cos(psi_line));
+  // The line's unit vectors in (Xg, Zg): along the approach heading ψ_L and to its right (the deck's axes).
+  const ship::LineAxes axes = ship::line_axes(ship.approach_heading);
+  const Eigen::Vector2d along(axes.along.x(), axes.along.z()), right(axes.right.x(), axes.right.z());
   const Eigen::Vector2d ship_position(ship.touchdown_point.x(), ship.touchdown_point.z());
   const Eigen::Vector2d ship_velocity(ship.velocity.x(), ship.velocity.z());
   const Eigen::Vector2d offset = aircraft.position - ship_position;

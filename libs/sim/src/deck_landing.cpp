@@ -1,6 +1,5 @@
 #include "landsim/sim/deck_landing.hpp"
 
-#include "landsim/core/rotation.hpp"
 #include "landsim/ship/deck_axes.hpp"
 
 namespace landsim::sim {
@@ -34,10 +33,8 @@ control::AutolandMeasurement in_deck_axes(const control::AutolandMeasurement& wo
 
 Sample in_landing_axes(const Scenario& s, const Vehicle& v, const Sample& world) {
   if (!v.lands_on_deck()) return world;
-  const State& x = world.x;
-  const Eigen::Vector3d velocity = body_to_earth(x[kPsi], x[kTheta], x[kGamma]) * x.head<3>();
-  Sample r = world;
-  r.x = with_deck_pose(x, deck_pose(ship::ship_state(*s.ship, world.t), x, velocity));
+  Sample r = world;  // the pose only: no velocity is needed
+  r.x = with_deck_pose(world.x, deck_pose(ship::ship_state(*s.ship, world.t), world.x, Eigen::Vector3d::Zero()));
   return r;
 }
 

@@ -26,8 +26,8 @@ FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const Touch
   nominal.ship.reset();
   Vehicle pilot_only = v;  // keeps the nominal wind: his trims are those of his landing
   pilot_only.ship_approach.reset();
-  const double speed = v.pilot ? v.pilot->approach_speed : v.initial_state.head<3>().norm();
-  const auto trim = glideslope_trim(s, v, speed, 100.0);
+  if (!v.pilot) throw std::invalid_argument(v.name + ": the nominal landing is the pilot's: give a 'pilot'");
+  const auto trim = glideslope_trim(s, v, v.pilot->approach_speed, 100.0);
   pilot_only.initial_state = trim.x;
   pilot_only.initial_controls = trim.u;
   nominal.vehicles = {pilot_only};

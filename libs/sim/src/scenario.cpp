@@ -1,10 +1,9 @@
 #include "landsim/sim/scenario.hpp"
 
-#include "landsim/ship/deck_axes.hpp"
-
 #include <filesystem>
 
 #include "landsim/core/units.hpp"
+#include "landsim/ship/deck_axes.hpp"
 #include "landsim/sim/aircraft_file.hpp"
 #include "landsim/pilot/parameter_ranges.hpp"
 #include "landsim/sim/fields.hpp"
@@ -361,9 +360,9 @@ Scenario load_scenario(const std::string& file) {
       v.ship_approach = sa;
       if (v.autoland) {  // the landing on the deck (docs/ship-landing.md)
         if (s.ship->start.y() != 0.0)
-          throw f.error("ship_approach", "the deck landing needs the ship's 'height' 0 m (the ground contact is at Yg = 0)");
+          throw root.child("ship").error("height", "a landing on the deck needs it at 0 m (the ground contact is at Yg = 0)");
         if (std::abs(v.autoland->altitude - sa.altitude) > 1e-9)
-          throw f.error("autoland", "'altitude' must equal the ship_approach's: the line is joined at it");
+          throw f.child("autoland").error("altitude", "must equal the ship_approach's: the line is joined at it");
         // Still air as it moves over the deck: −WK in the deck's axes.
         v.nominal_wind = ship::deck_relative(ship::ship_state(*s.ship, 0.0), Eigen::Vector3d::Zero(),
                                              Eigen::Vector3d::Zero(), 0.0).velocity;
@@ -405,7 +404,13 @@ Scenario load_scenario(const std::string& file) {
   s.end_time = end.positive("time", Dimension::kTime);
   s.stop_at_touchdown = end.flag_or("touchdown", true);
   end.finish();
-  if (root.has("tolerances")) s.tolerances = read_tolerances(root.child("tolerances"));
+  if (root.has("tolerances")) {
+    s.tolerances = read_tolerances(root.child("tolerances"));
+  } else {
+    for (const auto& v : s.vehicles)  // SPEC §15's defaults are a runway's; a deck's size is the scenario's to say
+      if (v.lands_on_deck())
+        throw root.error("tolerances", "'" + v.name + "' lands on the deck: give the deck's touchdown tolerances (docs/ship-landing.md)");
+  }
   if (root.has("output")) {
     Fields o = root.child("output");
     const double every = o.quantity_or("every", Dimension::kNone, 1);

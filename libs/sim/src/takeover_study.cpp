@@ -1,10 +1,10 @@
 #include "landsim/sim/takeover_study.hpp"
 
-#include "landsim/sim/deck_landing.hpp"
-#include "landsim/sim/desired_trajectory.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/desired_trajectory.hpp"
 
 namespace landsim::sim {
 namespace {

@@ -43,20 +43,18 @@ TouchdownReport evaluate_touchdown(const Sample& s, const TouchdownTolerances& t
 }
 
 void ApproachMonitor::add(const Sample& s) {
+  // The final approach begins where the glideslope is captured: the first frame within a tenth of its linear zone
+  // (SPEC §3) or across it. What comes before — vectoring, localizer capture, the ship approach — is not counted.
+  const nav::IlsGeometry ils;
+  const double deviation = nav::ils_deviation({s.x[kXg], s.x[kYg], s.x[kZg]}, ils).glideslope;
+  const bool crossed = last_glideslope_ && (deviation > 0) != (*last_glideslope_ > 0);
+  last_glideslope_ = deviation;
+  final_ = final_ || crossed || std::abs(deviation) < 0.1 * ils.glideslope_linear_zone;
+  if (!final_) return;
   a_.peak_load_factor = std::max(a_.peak_load_factor, s.normal_load_factor);
   const double h = s.gear_height;
-  // Established on the localizer / glideslope from the first crossing of its course (the deviation changes sign):
-  // the capture's overshoot and what follows count, the vectoring or ship approach before it does not.
-  const nav::IlsDeviation d = nav::ils_deviation({s.x[kXg], s.x[kYg], s.x[kZg]});
-  const auto crossed = [](double now, std::optional<double>& before) {
-    const bool c = before && (now == 0.0 || (now > 0) != (*before > 0));
-    before = now;
-    return c;
-  };
-  on_localizer_ = crossed(d.localizer, last_localizer_) || on_localizer_;
-  on_glideslope_ = crossed(d.glideslope, last_glideslope_) || on_glideslope_;
-  if (on_localizer_ && h < 300.0) a_.max_lateral_deviation = std::max(a_.max_lateral_deviation, std::abs(s.x[kZg]));
-  if (on_glideslope_ && h > 30.0 && h < 300.0) {  // on the glideslope, before the flare: the 3° path through the aim point
+  if (h < 300.0) a_.max_lateral_deviation = std::max(a_.max_lateral_deviation, std::abs(s.x[kZg]));
+  if (h > 30.0 && h < 300.0) {  // on the glideslope, before the flare: the 3° path through the aim point
     a_.max_glideslope_deviation =
         std::max(a_.max_glideslope_deviation, std::abs(s.x[kYg] - nav::glideslope_height(s.x[kXg])));
   }

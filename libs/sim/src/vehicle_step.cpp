@@ -39,9 +39,15 @@ ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s)
   if (v.autopilot)
     holds_.emplace(*v.autopilot, control::HoldGains{}, control::Authority{}, v.initial_controls, s.frame);
   const airframe::Environment env = trim_environment(s, v);
-  if (v.ship_approach) {  // SPEC §14: the roll channel designed from the aircraft's own linearization, as the autoland's
-    const auto lin = airframe::jacobians(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v), s.model);
-    bank_flight_.emplace(control::design_autopilot(lin, v.initial_state).roll, v.initial_controls,
+  // The loops designed from the aircraft's own linearization at the initial (trimmed) state.
+  const std::optional<control::AutopilotDesign> design =
+      v.ship_approach || v.autoland
+          ? std::optional(control::design_autopilot(
+                airframe::jacobians(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v), s.model),
+                v.initial_state))
+          : std::nullopt;
+  if (v.ship_approach) {  // SPEC §14: the roll channel of the autoland's design
+    bank_flight_.emplace(design->roll, v.initial_controls,
                          v.ship_approach->altitude, v.ship_approach->airspeed, s.frame);
     control::ShipLineGuidanceParams p;
     p.bank_limit = v.ship_approach->bank_limit;
@@ -49,8 +55,6 @@ ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s)
     ship_line_.emplace(p);
   }
   if (v.autoland) {
-    // The loops designed from the aircraft's own linearization at the initial (trimmed) state.
-    const auto lin = airframe::jacobians(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v), s.model);
     const double ny = airframe::evaluate<double>(v.initial_state, v.initial_controls, env, s.aircraft, s.config(v),
                                                  s.model).normal_load_factor;
     control::AutolandSettings settings = *v.autoland;
@@ -59,7 +63,7 @@ ControlSource::ControlSource(const Scenario& s, const Vehicle& v) : scenario_(s)
       if (!v.lands_on_deck()) settings.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v).path;
     }
     settings.on_localizer = v.lands_on_deck();
-    autoland_plan_.emplace(AutolandPlan{control::design_autopilot(lin, v.initial_state), settings, ny});
+    autoland_plan_.emplace(AutolandPlan{*design, settings, ny});
     if (!v.lands_on_deck()) autoland_.emplace(autoland_plan_->design, settings, v.initial_controls, ny, s.frame);
   }
   if (v.pilot) {
@@ -132,7 +136,9 @@ Controls ControlSource::step(double t, const State& x, const atmosphere::AirData
   if (pilot_) {
     pilot_u_ = pilot_->step(*measured);
     const auto mode = autoland_ ? std::optional(autoland_->mode()) : std::nullopt;
-    if (!pilot_engaged_ && vehicle_.takeover && vehicle_.takeover->due(t, measured->gear_height, mode)) {
+    // Due only while there is an automatic flight to take over from: on a deck landing, from the hand-over on.
+    if (!pilot_engaged_ && (autoland_ || holds_) && vehicle_.takeover &&
+        vehicle_.takeover->due(t, measured->gear_height, mode)) {
       pilot_engaged_ = true;
       takeover_time_ = t;
       pilot_u_ = pilot_->take_over(automatic_);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "landsim/core/rotation.hpp"
@@ -38,6 +39,35 @@ TEST(DeckAxes, PositionVelocityAndHeadingRelativeToTheMovingLine) {
   EXPECT_NEAR(d.velocity.z(), -10.0 * std::sin(10.0 * units::kDeg), 1e-9);
   EXPECT_NEAR(d.heading, 0.1, 1e-12);
   EXPECT_NEAR(ship::deck_relative(ship, position, Eigen::Vector3d::Zero(), psi + 4.0).heading, 4.0 - 2 * M_PI, 1e-12);
+}
+
+namespace {
+
+// Where each vehicle's |Z| < 15 m on the deck's axes began to hold for good (deck X, m).
+std::map<int, double> joined_at(const sim::Scenario& s) {
+  std::map<int, double> at;
+  sim::run_in_process(s, [&](const sim::Sample& x) {
+    const sim::Sample d = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
+    if (std::abs(d.x[kZg]) >= 15.0) at.erase(x.vehicle);
+    else if (!at.count(x.vehicle)) at[x.vehicle] = d.x[kXg];
+  });
+  return at;
+}
+
+}  // namespace
+
+// [S] (13), x_m ≤ x_r: the last variant starts 10 km behind the ship; without X_r its program joins the line 8 km
+// behind the touchdown point; with X_r = −9 km it goes round and joins behind that.
+TEST(DeckLanding, TheAlongLimitMakesTheProgramJoinTheLineBehindIt) {
+  sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
+  sim::Vehicle v = s.vehicles.back();
+  s.vehicles = {v};
+  const double limited = joined_at(s).at(v.id);
+  s.vehicles.front().ship_approach->along_limit = std::numeric_limits<double>::infinity();
+  const double free = joined_at(s).at(v.id);
+  std::printf("%s: on the line from X = %.0f m with X_r = -9 km, %.0f m without\n", v.name.c_str(), limited, free);
+  EXPECT_LT(limited, -9000.0);
+  EXPECT_GT(free, limited + 2000.0);
 }
 
 TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
@@ -88,4 +118,24 @@ TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
     EXPECT_LT(step[kRudder], 0.5 * units::kDeg) << vehicle.name;
     EXPECT_LT(step[kAileron], 1.0 * units::kDeg) << vehicle.name;
   }
+}
+
+// A takeover comes due only once the autoland flies: the ship approach has no manual phase of its own.
+TEST(DeckLanding, ATakeoverBeforeTheHandOverWaitsForIt) {
+  sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
+  sim::Vehicle v = s.vehicles.back();
+  v.takeover = sim::Takeover{};
+  v.takeover->time = 1.0;
+  s.vehicles = {v};
+  s.end_time = 200.0;
+  std::optional<sim::Sample> first_engaged;
+  sim::run_in_process(s, [&](const sim::Sample& x) {
+    if (x.pilot_engaged && !first_engaged) first_engaged = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
+  });
+  ASSERT_TRUE(first_engaged.has_value());
+  std::printf("the pilot takes over at t = %.1f s, Z %.1f m, bank %.2f deg\n", first_engaged->t, first_engaged->x[kZg],
+              first_engaged->x[kGamma] / units::kDeg);
+  EXPECT_GT(first_engaged->t, 30.0);
+  EXPECT_LT(std::abs(first_engaged->x[kZg]), 30.0);               // on the line, the tracking law settling
+  EXPECT_LT(std::abs(first_engaged->x[kGamma]), 2.0 * units::kDeg);  // wings level: the hand-over's condition
 }

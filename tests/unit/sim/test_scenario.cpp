@@ -139,7 +139,7 @@ std::string ship_landing() {
 TEST(Scenario, ADeckLandingsAltitudeIsTheLines) {
   expect_refused(edited(ship_landing(), "{vectoring_heading: 0 deg, altitude: 300 m, airspeed: 140 kt, flare_height",
                         "{vectoring_heading: 0 deg, altitude: 450 m, airspeed: 140 kt, flare_height"),
-                 "vehicles[0].autoland", "must equal the ship_approach's");
+                 "vehicles[0].autoland.altitude", "must equal the ship_approach's");
 }
 
 TEST(Scenario, TheAlongLimitIsBeforeTheTouchdownPoint) {
@@ -149,7 +149,7 @@ TEST(Scenario, TheAlongLimitIsBeforeTheTouchdownPoint) {
 
 TEST(Scenario, ADeckLandingNeedsTheDeckAtHeightZero) {
   expect_refused(edited(ship_landing(), "  z: 0 m\n  course: 0 deg", "  z: 0 m\n  height: 20 m\n  course: 0 deg"),
-                 "vehicles[0].ship_approach", "height' 0 m");
+                 "ship.height", "needs it at 0 m");
 }
 
 TEST(Scenario, APilotOnTheShipApproachNeedsAnAutolandToTakeOverFrom) {
@@ -158,11 +158,18 @@ TEST(Scenario, APilotOnTheShipApproachNeedsAnAutolandToTakeOverFrom) {
   expect_refused(text, "vehicles[2].pilot", "give an 'autoland'");
 }
 
+TEST(Scenario, ADeckLandingNeedsTheDecksOwnTolerances) {
+  std::string text = ship_landing();
+  text.erase(text.find("tolerances: {"), text.find("end: {") - text.find("tolerances: {"));
+  expect_refused(text, "tolerances", "give the deck's touchdown tolerances");
+}
+
 TEST(Scenario, ADeckLandersNominalAirIsTheShipsMotionOverTheDeck) {
   const sim::Scenario s = sim::load_scenario(write_temp("scenario.yaml", ship_landing()));
-  // 12 m/s on the track 0° + 2° drift, the line 9° right of the centreline: 11.78 m/s down the line, 2.29 m/s across.
+  // 12 m/s on the track 0° + 2° drift (to port), the line 9° to port of the centreline: the ship moves 7° to the
+  // line's right, so the still air comes 11.91 m/s down the line and 1.46 m/s from its right (towards −Z).
   const Eigen::Vector3d w = s.vehicles[0].nominal_wind;
-  EXPECT_NEAR(w.x(), -12.0 * std::cos(11.0 * units::kDeg), 1e-9);
-  EXPECT_NEAR(std::abs(w.z()), 12.0 * std::sin(11.0 * units::kDeg), 1e-9);
+  EXPECT_NEAR(w.x(), -12.0 * std::cos(7.0 * units::kDeg), 1e-9);
+  EXPECT_NEAR(w.z(), -12.0 * std::sin(7.0 * units::kDeg), 1e-9);
   EXPECT_TRUE(s.vehicles[0].lands_on_deck());
 }

@@ -19,15 +19,22 @@ struct DeckRelative {
   double heading = 0;        // ψ relative to the approach line, rad, in (−π, π]
 };
 
+// The unit vectors of a line of heading ψL in the world axes. ψ positive nose left (SPEC §0): along the line
+// (cos ψL, 0, −sin ψL), to its right (sin ψL, 0, cos ψL).
+struct LineAxes {
+  Eigen::Vector3d along, right;
+};
+inline LineAxes line_axes(double heading) {
+  return {{std::cos(heading), 0.0, -std::sin(heading)}, {std::sin(heading), 0.0, std::cos(heading)}};
+}
+
 // position, velocity: world (landing) axes; heading: ψ in the world axes.
 inline DeckRelative deck_relative(const ShipState& ship, const Eigen::Vector3d& position,
                                   const Eigen::Vector3d& velocity, double heading) {
-  // ψ positive nose left: the line's heading points along (cos ψL, 0, −sin ψL), its right along (sin ψL, 0, cos ψL).
-  const double psi = ship.approach_heading;
-  const Eigen::Vector3d along(std::cos(psi), 0.0, -std::sin(psi)), up(0.0, 1.0, 0.0), right(std::sin(psi), 0.0, std::cos(psi));
+  const LineAxes a = line_axes(ship.approach_heading);
   const Eigen::Vector3d d = position - ship.touchdown_point, w = velocity - ship.velocity;
-  return {{d.dot(along), d.dot(up), d.dot(right)}, {w.dot(along), w.dot(up), w.dot(right)},
-          std::remainder(heading - psi, 2.0 * M_PI)};
+  return {{d.dot(a.along), d.y(), d.dot(a.right)}, {w.dot(a.along), w.y(), w.dot(a.right)},
+          std::remainder(heading - ship.approach_heading, 2.0 * M_PI)};
 }
 
 }  // namespace landsim::ship

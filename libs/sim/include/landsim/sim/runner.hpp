@@ -31,12 +31,13 @@ Sample make_sample(int vehicle, long step, double t, const State& x, const Contr
 enum class EndReason { kEndTime, kTouchdown, kDiverged };
 std::string_view end_reason_name(EndReason r);
 
-// SPEC §15 over the approach, in the landing's axes (touchdown_evaluation.hpp's ApproachMonitor): of the recorded
-// frames (every output_every-th and the last), so that the distributed recorder finds the same.
+// SPEC §15 over the final approach (from the glideslope's capture), in the landing's axes (touchdown_evaluation.hpp's
+// ApproachMonitor): of the recorded frames (every output_every-th and the last), so that the distributed recorder
+// finds the same.
 struct ApproachSummary {
   double peak_load_factor = 0;
-  double max_glideslope_deviation = 0;  // |h − h_glideslope|, m, gear 30…300 m, once on the glideslope
-  double max_lateral_deviation = 0;     // |Z|, m, gear below 300 m, once on the localizer
+  double max_glideslope_deviation = 0;  // |h − h_glideslope|, m, gear 30…300 m
+  double max_lateral_deviation = 0;     // |Z|, m, gear below 300 m
   long bank_limit_exceedances = 0;      // frames with |γ| > F(H) of SPEC §7
 };
 

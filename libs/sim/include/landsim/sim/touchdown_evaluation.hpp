@@ -21,9 +21,9 @@ struct TouchdownReport {
 TouchdownReport evaluate_touchdown(const Sample& touchdown, const TouchdownTolerances& tolerances);
 
 // Over the approach (SPEC §15): fed every recorded sample of one vehicle, in the axes of its landing
-// (deck_landing.hpp's in_landing_axes). The lateral deviation counts from the first crossing of the localizer
-// course, the glideslope deviation from the first crossing of the glideslope: the deviations of the final approach,
-// the captures' overshoots included, not those of the vectoring or the ship approach before.
+// (deck_landing.hpp's in_landing_axes). Every figure is of the final approach and landing: from the glideslope's
+// capture (the first frame within a tenth of its linear zone, or across it) to the end — its overshoot included,
+// the vectoring, the localizer capture or the ship approach before it not.
 class ApproachMonitor {
  public:
   void add(const Sample& s);
@@ -35,8 +35,8 @@ class ApproachMonitor {
 
  private:
   ApproachSummary a_;
-  bool on_localizer_ = false, on_glideslope_ = false;
-  std::optional<double> last_localizer_, last_glideslope_;  // the previous sample's εk, εr
+  bool final_ = false;                      // on the final approach: the glideslope captured
+  std::optional<double> last_glideslope_;  // the previous sample's εr
 };
 
 }  // namespace landsim::sim
