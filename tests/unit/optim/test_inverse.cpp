@@ -69,9 +69,6 @@ TEST(InverseProblem, RosenbrockRecoversTheSyntheticPilotsWeightsWithinOnePercent
             << " m\n";
   EXPECT_LT(h2_difference, 1.0);
 
-  // Noisy record (seeded): 0.05 m/s, 1e-4 rad/s, 1e-4 rad, 0.5 m on the states, 1e-4 on the controls; smoothed by
-  // the model before the backward pass.
-
   // Noisy record (seeded): controls 1e-4; states at a tenth of sensor grade — 0.005 m/s, 1e-5 rad/s, 1e-5 rad,
   // 5 cm (at full sensor grade the identification fails, docs/optimization.md). The throttle hardly moves
   // (|δT − δT0| ≤ 1e-3), so k4 = 1 cannot hold the scale against the noise: normalised on the elevator's k5.
@@ -92,6 +89,7 @@ TEST(InverseProblem, RosenbrockRecoversTheSyntheticPilotsWeightsWithinOnePercent
   std::cout << "  noisy (k5 fixed): I " << noisy_id.objective0 << " → " << noisy_id.objective
             << "; k/k_true = " << ratio.transpose() << "\n";
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(ratio[i], 1.0, 0.2) << "noisy k" << i + 1;
+
 }
 
 TEST(InverseProblem, RejectsAMalformedRecord) {
