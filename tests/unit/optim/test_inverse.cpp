@@ -89,7 +89,6 @@ TEST(InverseProblem, RosenbrockRecoversTheSyntheticPilotsWeightsWithinOnePercent
   std::cout << "  noisy (k5 fixed): I " << noisy_id.objective0 << " → " << noisy_id.objective
             << "; k/k_true = " << ratio.transpose() << "\n";
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(ratio[i], 1.0, 0.2) << "noisy k" << i + 1;
-
 }
 
 TEST(InverseProblem, RejectsAMalformedRecord) {
