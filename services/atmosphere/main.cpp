@@ -23,13 +23,9 @@ int main(int argc, char** argv) try {
     }
     for (const auto& s : batch) {
       if (s.touchdown()) continue;  // the run ends there: no frame follows
-      const atmosphere::AirData a = scenario.atmosphere.at(Eigen::Vector3d(s.x()[kXg], s.x()[kYg], s.x()[kZg]), s.t());
-      landsim::msg::AirData m;
-      m.vehicle(s.vehicle());
-      m.step(s.step());
-      m.t(s.t());
-      m.wind({a.wind.x(), a.wind.y(), a.wind.z()});
-      m.density(a.density);
+      // the field at that place and time (step −1: a trim point, at t = 0)
+      auto m = services::air_message(s.vehicle(), s.step(), s.t(),
+                                     scenario.atmosphere.at(Eigen::Vector3d(s.x()[kXg], s.x()[kYg], s.x()[kZg]), s.t()));
       air.write(m);
     }
     batch.clear();

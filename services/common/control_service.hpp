@@ -1,91 +1,105 @@
 #pragma once
 // The loop of a control source's process (DESIGN data flow step 3), shared by landsim-autopilot and landsim-pilot:
-// Controls(i, k) from VehicleState(i, k) and AirData(i, k) with the vehicle's sim::ControlSource — the same step
-// function the in-process runner calls, so both services know at which step the pilot takes over (SPEC §13). Each
-// publishes its own part (`Role::publish`): the autopilot its controls, engaged until the takeover; the pilot what he
-// would do at every step, engaged from the takeover on.
+// Controls(i, k) from VehicleState(i, k) (the state, the controls flown over frame k − 1 and the engaged source),
+// AirData(i, k) and, with a ship, ShipState(k) — each from the role that owns it, joined by step. Each process
+// computes only its own source's controls; the plant's arbitration says which one flies (docs/topic-contract.md).
 #include <spdlog/spdlog.h>
 
 #include <functional>
 #include <map>
-#include <memory>
 #include <string>
 
+#include "landsim/dds/step_join.hpp"
+#include "landsim/sim/arbiter.hpp"
+#include "landsim/sim/control_inputs.hpp"
 #include "service_scenario.hpp"
 
 namespace landsim::services {
 
+// One vehicle's source in a control process: its controls of step k and the autoland's mode after them ("" none).
+struct SourceStep {
+  Controls u;
+  std::string mode;
+};
+using VehicleSource = std::function<SourceStep(const sim::ControlInputs&)>;
+
 struct ControlRole {
-  std::string name;  // the service, and the Controls' source
+  sim::ControlRole role;  // its name is the Controls' source and the process's default name
   std::function<bool(const sim::Vehicle&)> serves;
-  // This step's published controls and whether they are engaged, from the stepped source.
-  std::function<std::pair<Controls, bool>(const sim::ControlSource&)> publish;
-  // Events of this step (mode changes, the takeover), from the stepped source.
-  std::function<void(sim::ControlSource&, landsim::dds::Service&, unsigned, long, double)> events;
+  std::function<VehicleSource(const sim::Scenario&, const sim::Vehicle&, landsim::dds::Service&)> source;
 };
 
 inline int run_control_service(int argc, char** argv, const ControlRole& role) try {
+  const std::string name(sim::to_string(role.role));
   struct Channel {
-    std::unique_ptr<sim::ControlSource> source;
+    const sim::Vehicle* v;
+    VehicleSource source;
     long next = 0;  // the step whose controls come next
-    std::map<long, landsim::msg::VehicleState> states;
-    std::map<long, landsim::msg::AirData> air;
-    bool ready() const { return states.count(next) && air.count(next); }
+    landsim::dds::StepJoin<landsim::msg::VehicleState, landsim::msg::AirData> inputs;
   };
-  const auto options = landsim::dds::parse_service_options(argc, argv, role.name);
+  const auto options = landsim::dds::parse_service_options(argc, argv, name);
   const sim::Scenario scenario = sim::load_scenario(options.scenario);
   landsim::dds::Service service(options);
   landsim::dds::Reader<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::Reader<landsim::msg::AirData> air(service.participant());
+  landsim::dds::Reader<landsim::msg::ShipState> ship(service.participant());
   landsim::dds::Writer<landsim::msg::Controls> controls(service.participant());
   std::map<unsigned, Channel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
-    if (role.serves(*v)) channels[static_cast<unsigned>(v->id)].source = std::make_unique<sim::ControlSource>(scenario, *v);
-  // plant, recorder; and the plant and atmosphere writing to us (both ends of each pair matched)
-  service.announce_ready([&] { return controls.matched() >= 2 && states.matched() >= 1 && air.matched() >= 1; });
+    if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, {}};
+  std::map<long, landsim::msg::ShipState> ships;  // one ship for every vehicle, by step
+  // plant, recorder; and the plant, atmosphere (and ship) writing to us (both ends of each pair matched)
+  service.announce_ready([&] {
+    return controls.matched() >= 2 && states.matched() >= 1 && air.matched() >= 1 && (!scenario.ship || ship.matched() >= 1);
+  });
 
+  const auto ready = [&](const Channel& c) { return c.inputs.complete(c.next) && (!scenario.ship || ships.count(c.next)); };
   const auto sort_in = [&] {
-    for (auto& s : states.pending())
-      if (auto it = channels.find(s.vehicle()); it != channels.end() && !s.touchdown()) it->second.states[s.step()] = s;
+    for (auto& s : states.pending())  // step −1 is the plant's trim point, for the atmosphere; no frame follows a touchdown
+      if (auto it = channels.find(s.vehicle()); it != channels.end() && s.step() >= 0 && !s.touchdown())
+        it->second.inputs.put(s.step(), s);
     for (auto& a : air.pending())
-      if (auto it = channels.find(a.vehicle()); it != channels.end()) it->second.air[a.step()] = a;
+      if (auto it = channels.find(a.vehicle()); it != channels.end() && a.step() >= 0) it->second.inputs.put(a.step(), a);
+    for (auto& s : ship.pending()) ships[s.step()] = s;
     states.pending().clear();
     air.pending().clear();
+    ship.pending().clear();
     for (auto& [id, c] : channels)
-      if (c.ready()) return true;
+      if (ready(c)) return true;
     return false;
   };
   while (service.wait(sort_in)) {
     for (auto& [id, c] : channels) {
       while (true) {
+        sim::ControlInputs in;
         landsim::msg::VehicleState s;
-        landsim::msg::AirData a;
         {
           std::lock_guard<std::mutex> lock(service.participant().mutex());
-          if (!c.ready()) break;
-          s = c.states.at(c.next);
-          a = c.air.at(c.next);
-          c.states.erase(c.next);
-          c.air.erase(c.next);
+          if (!ready(c)) break;
+          s = c.inputs.at<landsim::msg::VehicleState>(c.next);
+          in.air = air_of(c.inputs.at<landsim::msg::AirData>(c.next));
+          if (scenario.ship) in.ship = ship_of(ships.at(c.next));
+          c.inputs.erase_before(c.next + 1);
         }
-        c.source->step(s.t(), state_of(s), air_of(a));
-        const auto [u, engaged] = role.publish(*c.source);
-        landsim::msg::Controls m;
-        m.vehicle(id);
-        m.step(s.step());
-        m.t(s.t());
-        m.u({u[0], u[1], u[2], u[3]});
-        m.source(role.name);
-        m.engaged(engaged);
+        in.step = s.step();
+        in.t = s.t();
+        in.x = state_of(s);
+        in.flown = flown_of(s);
+        in.engaged = s.engaged().to_string() == name;
+        const SourceStep out = c.source(in);
+        auto m = controls_message(id, s.step(), s.t(), out.u, name, in.engaged, out.mode);
         controls.write(m);
-        role.events(*c.source, service, id, s.step(), s.t());
         ++c.next;
       }
     }
+    std::lock_guard<std::mutex> lock(service.participant().mutex());
+    long oldest = std::numeric_limits<long>::max();
+    for (auto& [id, c] : channels) oldest = std::min(oldest, c.next);
+    ships.erase(ships.begin(), ships.lower_bound(oldest));
   }
   return 0;
 } catch (const std::exception& e) {
-  spdlog::error("landsim-{}: {}", role.name, e.what());
+  spdlog::error("landsim-{}: {}", sim::to_string(role.role), e.what());
   return 1;
 }
 

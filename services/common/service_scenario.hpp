@@ -1,6 +1,6 @@
 #pragma once
 // Service start-up shared by the processes: the scenario (already validated by `landsim`), the vehicles this
-// process serves, and the conversion of topic samples to the libraries' types.
+// process serves; the conversions of topic samples are in messages.hpp.
 #include <sstream>
 #include <vector>
 
@@ -8,8 +8,7 @@
 #include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/vehicle_step.hpp"
-#include "vehicle.h"
-#include "world.h"
+#include "messages.hpp"
 
 namespace landsim::services {
 
@@ -24,22 +23,6 @@ inline std::vector<const sim::Vehicle*> served_vehicles(const sim::Scenario& s, 
   std::string id;
   while (std::getline(in, id, ',')) out.push_back(&s.vehicle(std::stoi(id)));
   return out;
-}
-
-inline State state_of(const landsim::msg::VehicleState& m) {
-  State x;
-  for (int i = 0; i < kStateSize; ++i) x[i] = m.x()[i];
-  return x;
-}
-
-inline atmosphere::AirData air_of(const landsim::msg::AirData& m) {
-  return {Eigen::Vector3d(m.wind()[0], m.wind()[1], m.wind()[2]), m.density()};
-}
-
-inline Controls controls_of(const landsim::msg::Controls& m) {
-  Controls u;
-  for (int i = 0; i < kControlSize; ++i) u[i] = m.u()[i];
-  return u;
 }
 
 }  // namespace landsim::services

@@ -219,6 +219,11 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     vr.last.x[kPsi] = m.heading();
     vr.last.climb_rate = -m.sink_rate();
     vr.last.airspeed = m.airspeed();
+    vr.landing = vr.last;
+    vr.landing.x[kXg] = m.landing_x();
+    vr.landing.x[kYg] = m.landing_height();
+    vr.landing.x[kZg] = m.landing_z();
+    vr.landing.x[kPsi] = m.landing_heading();
     vr.approach = {m.peak_load_factor(), m.max_glideslope_deviation(), m.max_lateral_deviation(),
                    static_cast<long>(m.bank_limit_exceedances())};
     r.vehicles.push_back(vr);

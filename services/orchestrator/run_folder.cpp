@@ -46,7 +46,7 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
       << a.max_glideslope_deviation << ", \"max_lateral_deviation_m\": " << a.max_lateral_deviation
       << ", \"bank_limit_exceedances\": " << a.bank_limit_exceedances << "}";
     if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15, in the runway's or the moving deck's axes
-      const auto t = sim::evaluate_touchdown(sim::in_landing_axes(s, s.vehicle(v.vehicle), v.last), s.tolerances);
+      const auto t = sim::evaluate_touchdown(v.landing, s.tolerances);
       j << ",\n     \"landed_on\": \"" << (s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway")
         << "\", \"past_threshold_m\": " << t.past_threshold << ", \"lateral_m\": " << t.lateral
         << ", \"heading_error_deg\": " << t.heading_error / deg << ", \"within_tolerances\": "
@@ -66,7 +66,7 @@ std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {
     << std::setw(10) << "sink m/s" << std::setw(9) << "ϑ, deg" << std::setw(9) << "γ, deg" << "\n";
   o << std::fixed << std::setprecision(1);
   for (const auto& v : r.vehicles) {
-    const sim::Sample landing = sim::in_landing_axes(s, s.vehicle(v.vehicle), v.last);
+    const sim::Sample& landing = v.landing;
     const auto& x = landing.x;
     o << std::left << std::setw(26) << s.vehicle(v.vehicle).name << std::setw(11) << sim::end_reason_name(v.reason)
       << std::right << std::setw(9) << v.last.t << std::setw(10) << x[kXg] << std::setw(9) << x[kYg] << std::setw(9)

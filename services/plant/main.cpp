@@ -1,13 +1,18 @@
-// landsim-plant (SPEC §1, DESIGN data flow steps 1 and 4): one or several vehicles. Publishes VehicleState(i, k)
-// when step k is granted; with AirData(i, k) and the engaged Controls(i, k) it checks the state (validity,
-// end time) and integrates to k + 1 with the same Plant step as the in-process runner.
+// landsim-plant (SPEC §1, DESIGN data flow steps 1 and 4): one or several vehicles. Trims each in the air the
+// atmosphere gives at its trim point (VehicleState and AirData of step −1); publishes VehicleState(i, k) when step k
+// is granted, with the controls flown over frame k − 1 and the source that flies frame k (the arbitration of
+// SPEC §13's takeover, sim::Arbiter); with AirData(i, k) and that source's Controls(i, k) flies frame k
+// (sim::fly_frame, as the in-process runner does).
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <map>
 #include <memory>
 
 #include "landsim/airframe/plant.hpp"
+#include "landsim/airframe/touchdown.hpp"
+#include "landsim/dds/step_join.hpp"
+#include "landsim/sim/arbiter.hpp"
+#include "landsim/sim/vehicle_frame.hpp"
 #include "service_scenario.hpp"
 
 using namespace landsim;
@@ -17,27 +22,17 @@ namespace {
 struct VehicleRun {
   const sim::Vehicle* v;
   std::unique_ptr<airframe::Plant> plant;
+  std::unique_ptr<sim::Arbiter> arbiter;
   State x;
-  long k = 0;             // the step whose state was last published
-  bool published = false; // state k is out
+  Controls flown;                              // over the frame before
+  std::optional<control::AutolandMode> mode;   // the autopilot's, after the step before
+  sim::ControlRole engaged = sim::ControlRole::kAutopilot;  // of step k
+  long k = 0;              // the step whose state was last published
+  bool started = false;    // x and flown hold the initial condition
+  bool published = false;  // state k is out
   bool done = false;
-  std::map<long, landsim::msg::AirData> air;
-  std::map<long, landsim::msg::Controls> controls;
-  bool inputs_ready() const { return published && air.count(k) && controls.count(k); }
+  landsim::dds::StepJoin<landsim::msg::AirData, landsim::msg::Controls> inputs;
 };
-
-landsim::msg::VehicleState state_message(const sim::Scenario& s, const VehicleRun& r, double t, bool touchdown) {
-  landsim::msg::VehicleState m;
-  m.vehicle(static_cast<unsigned>(r.v->id));
-  m.step(r.k);
-  m.t(t);
-  for (int i = 0; i < kStateSize; ++i) m.x()[i] = r.x[i];
-  const auto d = sim::derive(s, *r.v, r.x, r.v->initial_controls, {});
-  m.gear_height(d.gear_height);
-  m.climb_rate(d.climb_rate);
-  m.touchdown(touchdown);
-  return m;
-}
 
 }  // namespace
 
@@ -55,15 +50,24 @@ int main(int argc, char** argv) try {
     r.v = v;
     r.plant = std::make_unique<airframe::Plant>(s.aircraft, s.config(*v), s.model, s.frame,
                                                 s.atmosphere.density_model, s.stop_at_touchdown);
-    r.x = v->initial_state;
+    r.arbiter = std::make_unique<sim::Arbiter>(*v);
     runs.emplace(static_cast<unsigned>(v->id), std::move(r));
   }
   // atmosphere, autopilot, recorder, orchestrator read states; orchestrator and recorder read the ends.
   service.announce_ready([&] {
     return states.matched() >= 4 && ends.matched() >= 2 && air.matched() >= 1 && controls.matched() >= 1;
   });
+  for (auto& [id, r] : runs) {  // the trim points, for the air at them (step −1)
+    if (const auto point = sim::trim_point(*r.v)) {
+      auto m = services::state_message(id, -1, 0.0, State::Zero(), Controls::Zero(), "");
+      m.x()[kXg] = point->x(), m.x()[kYg] = point->y(), m.x()[kZg] = point->z();
+      states.write(m);
+    } else {
+      const sim::InitialCondition c = sim::initial_condition(s, *r.v, {});
+      r.x = c.x, r.flown = c.u, r.started = true;
+    }
+  }
 
-  const long last_step = std::lround(s.end_time / s.frame);
   const auto end = [&](VehicleRun& r, long step, double t, sim::EndReason reason, const std::string& message) {
     landsim::msg::VehicleEnd e;
     e.vehicle(static_cast<unsigned>(r.v->id));
@@ -75,16 +79,30 @@ int main(int argc, char** argv) try {
     if (!message.empty()) service.event(e.vehicle(), step, t, "diverged", message);
     r.done = true;
   };
-  // Something to do: a granted state to publish, or a vehicle with its inputs.
+  const auto publish = [&](VehicleRun& r, long step, double t, bool touchdown) {
+    auto m = services::state_message(static_cast<unsigned>(r.v->id), step, t, r.x, r.flown,
+                                     std::string(sim::to_string(r.engaged)));
+    const auto d = sim::derive(s, *r.v, r.x, r.flown, {});
+    m.gear_height(d.gear_height);
+    m.climb_rate(d.climb_rate);
+    m.touchdown(touchdown);
+    states.write(m);
+  };
+  // Something to do: a vehicle to start, a granted state to publish, or a vehicle with its inputs. Only the engaged
+  // source's controls of the step the vehicle is at are taken.
   const auto work = [&] {
     for (auto& a : air.pending())
-      if (auto it = runs.find(a.vehicle()); it != runs.end()) it->second.air[a.step()] = a;
+      if (auto it = runs.find(a.vehicle()); it != runs.end()) it->second.inputs.put(a.step(), a);
     for (auto& c : controls.pending())
-      if (auto it = runs.find(c.vehicle()); it != runs.end() && c.engaged()) it->second.controls[c.step()] = c;
+      if (auto it = runs.find(c.vehicle()); it != runs.end() && it->second.published && c.step() == it->second.k &&
+                                            c.source().to_string() == sim::to_string(it->second.engaged))
+        it->second.inputs.put(c.step(), c);
     air.pending().clear();
     controls.pending().clear();
     for (auto& [id, r] : runs)
-      if (!r.done && ((!r.published && service.granted() >= r.k) || r.inputs_ready())) return true;
+      if (!r.done && ((!r.started && r.inputs.has<landsim::msg::AirData>(-1)) ||
+                      (r.started && !r.published && service.granted() >= r.k) || (r.published && r.inputs.complete(r.k))))
+        return true;
     return false;
   };
   bool all_done = false;
@@ -93,41 +111,48 @@ int main(int argc, char** argv) try {
     for (auto& [id, r] : runs) {
       if (r.done) continue;
       all_done = false;
+      landsim::msg::AirData a;
+      landsim::msg::Controls c;
+      bool granted, inputs;
+      {
+        std::lock_guard<std::mutex> lock(service.participant().mutex());
+        if (!r.started && r.inputs.has<landsim::msg::AirData>(-1)) {
+          const sim::InitialCondition ic = sim::initial_condition(s, *r.v, services::air_of(r.inputs.at<landsim::msg::AirData>(-1)));
+          r.x = ic.x, r.flown = ic.u, r.started = true;
+          r.inputs.erase_before(0);
+        }
+        granted = r.started && service.granted() >= r.k;
+        inputs = r.published && r.inputs.complete(r.k);
+        if (inputs) {
+          a = r.inputs.at<landsim::msg::AirData>(r.k);
+          c = r.inputs.at<landsim::msg::Controls>(r.k);
+          r.inputs.erase_before(r.k + 1);
+        }
+      }
       const double t = static_cast<double>(r.k) * s.frame;
       if (!r.published) {
-        bool granted;
-        {
-          std::lock_guard<std::mutex> lock(service.participant().mutex());
-          granted = service.granted() >= r.k;
-        }
         if (!granted) continue;
-        auto m = state_message(s, r, t, false);
-        states.write(m);
+        r.engaged = r.arbiter->decide(t, airframe::main_gear_height(r.x, s.aircraft), r.mode);
+        if (r.arbiter->took_over_at(t)) service.event(id, r.k, t, "takeover", "the pilot flies");
         r.published = true;
+        publish(r, r.k, t, false);
+        continue;  // its inputs come later
       }
-      if (!r.inputs_ready()) continue;
-      const atmosphere::AirData a = services::air_of(r.air.at(r.k));
-      const Controls u = services::controls_of(r.controls.at(r.k));
-      r.air.erase(r.k);
-      r.controls.erase(r.k);
-      if (auto bad = sim::divergence(s, *r.v, t, r.k, r.x, u, a)) {
-        end(r, r.k, t, sim::EndReason::kDiverged, *bad);
+      if (!inputs) continue;
+      const Controls u = services::controls_of(c);
+      r.mode = sim::autoland_mode(c.mode().to_string());
+      const sim::FrameOutcome out = sim::fly_frame(s, *r.v, *r.plant, r.k, r.x, u, services::air_of(a));
+      if (out.end && *out.end != sim::EndReason::kTouchdown) {
+        end(r, r.k, t, *out.end, out.message);
         continue;
       }
-      if (r.k >= last_step) {
-        end(r, r.k, t, sim::EndReason::kEndTime, "");
-        continue;
-      }
-      const airframe::PlantStep next = r.plant->step(r.x, u, a.wind, t);
-      r.x = next.x;
+      r.flown = u;
       ++r.k;
-      if (next.touchdown) {
-        auto m = state_message(s, r, next.t, true);
-        states.write(m);
-        end(r, r.k, next.t, sim::EndReason::kTouchdown, "");
-        continue;
-      }
       r.published = false;
+      if (out.end) {  // the touchdown state inside the frame, with the frame's controls and source
+        publish(r, r.k, out.t, true);
+        end(r, r.k, out.t, sim::EndReason::kTouchdown, "");
+      }
     }
   }
   service.wait([] { return false; });  // stay until the run stops: the samples must be acknowledged

@@ -49,10 +49,11 @@ struct VehicleRecord {
   std::unique_ptr<sim::CsvWriter> frames;
   std::map<long, landsim::msg::VehicleState> states;
   std::map<long, landsim::msg::AirData> air;
-  std::map<long, landsim::msg::Controls> controls;
+  std::map<std::string, std::map<long, landsim::msg::Controls>> controls;  // by source, by step
   long next = 0;                      // the next frame to join
   std::optional<landsim::msg::VehicleEnd> end;
   std::optional<sim::Sample> last;  // the latest joined frame
+  long last_inputs = 0;             // the step of its inputs (the one before, for a touchdown state)
   bool last_written = false;
   sim::ApproachMonitor approach;    // of the frames written, as the in-process runner's (SPEC §15)
   bool finished = false;
@@ -76,9 +77,11 @@ int main(int argc, char** argv) try {
   landsim::dds::Writer<landsim::msg::Summary> summary(p);
 
   const std::string dir = options.out + "/";
-  RawCsv state_csv(dir + "vehicle_state.csv", "vehicle,step,t,Vx1,Vy1,Vz1,wx1,wy1,wz1,psi,theta,gamma,Xg,Yg,Zg,gear_height,climb_rate,touchdown");
+  RawCsv state_csv(dir + "vehicle_state.csv",
+                   "vehicle,step,t,Vx1,Vy1,Vz1,wx1,wy1,wz1,psi,theta,gamma,Xg,Yg,Zg,gear_height,climb_rate,touchdown,"
+                   "dT_flown,dB_flown,dH_flown,dA_flown,engaged");
   RawCsv air_csv(dir + "air_data.csv", "vehicle,step,t,wind_x,wind_y,wind_z,density");
-  RawCsv controls_csv(dir + "controls.csv", "vehicle,step,t,dT,dB,dH,dA,source,engaged");
+  RawCsv controls_csv(dir + "controls.csv", "vehicle,step,t,dT,dB,dH,dA,source,engaged,mode");
   RawCsv end_csv(dir + "vehicle_end.csv", "vehicle,step,t,reason,message");
   RawCsv ship_csv(dir + "ship_state.csv", "step,t,x,y,z,vx,vy,vz,course,approach_heading");
   RawCsv event_csv(dir + "events.csv", "vehicle,step,t,source,kind,text");
@@ -97,6 +100,7 @@ int main(int argc, char** argv) try {
   });
 
   long ship_last = -1;
+  std::map<long, ship::ShipState> ships;  // by step: the deck's axes of a deck landing's frames
   const auto gap = [&](VehicleRecord& r, const std::string& topic, long step) {
     auto it = r.last_step.emplace(topic, -1).first;  // every topic starts at step 0: a missing start is a gap too
     if (step != it->second + 1) {
@@ -130,11 +134,13 @@ int main(int argc, char** argv) try {
   bool announced = false;
   while (service.wait(take)) {
     for (auto& m : st) {
-      state_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d",
+      state_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,"
+                     "%.17g,%.17g,%.17g,%.17g,%s",
                      m.vehicle(), static_cast<long long>(m.step()), m.t(), m.x()[0], m.x()[1], m.x()[2], m.x()[3],
                      m.x()[4], m.x()[5], m.x()[6], m.x()[7], m.x()[8], m.x()[9], m.x()[10], m.x()[11],
-                     m.gear_height(), m.climb_rate(), m.touchdown() ? 1 : 0);
-      if (auto it = vehicles.find(m.vehicle()); it != vehicles.end()) {
+                     m.gear_height(), m.climb_rate(), m.touchdown() ? 1 : 0, m.u()[0], m.u()[1], m.u()[2], m.u()[3],
+                     m.engaged().c_str());
+      if (auto it = vehicles.find(m.vehicle()); it != vehicles.end() && m.step() >= 0) {  // −1: the trim point
         gap(it->second, "vehicle_state", m.step());
         it->second.states[m.step()] = m;
       }
@@ -142,17 +148,18 @@ int main(int argc, char** argv) try {
     for (auto& m : ai) {
       air_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g", m.vehicle(), static_cast<long long>(m.step()), m.t(),
                    m.wind()[0], m.wind()[1], m.wind()[2], m.density());
-      if (auto it = vehicles.find(m.vehicle()); it != vehicles.end()) {
+      if (auto it = vehicles.find(m.vehicle()); it != vehicles.end() && m.step() >= 0) {
         gap(it->second, "air_data", m.step());
         it->second.air[m.step()] = m;
       }
     }
     for (auto& m : co) {
-      controls_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d", m.vehicle(), static_cast<long long>(m.step()),
-                        m.t(), m.u()[0], m.u()[1], m.u()[2], m.u()[3], m.source().c_str(), m.engaged() ? 1 : 0);
+      controls_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%s", m.vehicle(), static_cast<long long>(m.step()),
+                        m.t(), m.u()[0], m.u()[1], m.u()[2], m.u()[3], m.source().c_str(), m.engaged() ? 1 : 0,
+                        m.mode().c_str());
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end()) {
         gap(it->second, "controls/" + m.source().to_string(), m.step());
-        if (m.engaged()) it->second.controls[m.step()] = m;
+        if (m.step() >= 0) it->second.controls[m.source().to_string()][m.step()] = m;
       }
     }
     for (auto& m : en) {
@@ -164,6 +171,7 @@ int main(int argc, char** argv) try {
       if (m.step() != ship_last + 1)
         spdlog::warn("landsim-recorder: sequence gap in ship_state: {} after {}", m.step(), ship_last);
       ship_last = m.step();
+      ships[m.step()] = services::ship_of(m);
       ship_csv.line("%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", static_cast<long long>(m.step()),
                     m.t(), m.touchdown_point()[0], m.touchdown_point()[1], m.touchdown_point()[2], m.velocity()[0],
                     m.velocity()[1], m.velocity()[2], m.course(), m.approach_heading());
@@ -173,28 +181,39 @@ int main(int argc, char** argv) try {
                      m.source().c_str(), m.kind().c_str(), m.text().c_str());
     st.clear(), ai.clear(), co.clear(), en.clear(), sh.clear(), ev.clear();
 
+    // The last frame in the landing's axes: the deck's from the ship's topic at the frame's inputs' step, carried on
+    // to a touchdown inside the frame.
+    const auto landing = [&](const VehicleRecord& r) {
+      const auto ship_at = ships.find(r.last_inputs);
+      if (ship_at == ships.end()) return sim::in_landing_axes(*r.v, *r.last, std::nullopt);
+      return sim::in_landing_axes(*r.v, *r.last, ship::advanced(ship_at->second, r.last->t));
+    };
     const auto write_frame = [&](VehicleRecord& r) {
       r.frames->write(*r.last);
-      r.approach.add(sim::in_landing_axes(s, *r.v, *r.last));
+      r.approach.add(landing(r));
     };
-    // Join frames in order: state k + air k + controls k; the touchdown state with the frame before's inputs.
+    // Join frames in order: state k + air k + the engaged source's controls k (and the ship at k for a deck
+    // landing); the touchdown state with the frame before's inputs.
     for (auto& [id, r] : vehicles) {
       while (!r.finished) {
         auto st_it = r.states.find(r.next);
         if (st_it != r.states.end()) {
           const bool touchdown = st_it->second.touchdown();
           const long inputs = touchdown ? r.next - 1 : r.next;
-          if (!r.air.count(inputs) || !r.controls.count(inputs)) break;
+          auto& engaged = r.controls[st_it->second.engaged().to_string()];
+          if (!r.air.count(inputs) || !engaged.count(inputs)) break;
+          if (r.v->lands_on_deck() && !ships.count(inputs)) break;
           const atmosphere::AirData a = services::air_of(r.air.at(inputs));
-          const Controls u = services::controls_of(r.controls.at(inputs));
+          const Controls u = services::controls_of(engaged.at(inputs));
           const State x = services::state_of(st_it->second);
           r.last = sim::make_sample(r.v->id, r.next, st_it->second.t(), x, u, a, sim::derive(s, *r.v, x, u, a));
+          r.last_inputs = inputs;
           r.last_written = r.next % s.output_every == 0;
           if (r.last_written) write_frame(r);
           r.states.erase(r.next);
           // Frame k's inputs stay until k + 1 is joined (a touchdown state inside frame k + 1 needs them).
           r.air.erase(inputs - 1);
-          r.controls.erase(inputs - 1);
+          for (auto& [source, by_step] : r.controls) by_step.erase(by_step.begin(), by_step.lower_bound(inputs));
           ++r.next;
           continue;  // every frame whose parts are in, not one a batch
         }
@@ -217,6 +236,11 @@ int main(int argc, char** argv) try {
         m.pitch(last.x[kTheta]);
         m.bank(last.x[kGamma]);
         m.heading(last.x[kPsi]);
+        const sim::Sample in_landing = landing(r);
+        m.landing_x(in_landing.x[kXg]);
+        m.landing_height(in_landing.x[kYg]);
+        m.landing_z(in_landing.x[kZg]);
+        m.landing_heading(in_landing.x[kPsi]);
         const sim::ApproachSummary& a = r.approach.summary();
         m.peak_load_factor(a.peak_load_factor);
         m.max_glideslope_deviation(a.max_glideslope_deviation);

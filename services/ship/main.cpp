@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "service_scenario.hpp"
-#include "ship.h"
 
 using namespace landsim;
 
@@ -20,14 +19,7 @@ int main(int argc, char** argv) try {
   for (long k = 0; k <= last; ++k) {
     if (!service.wait([&] { return service.granted() >= k; })) break;
     const double t = static_cast<double>(k) * scenario.frame;
-    const ship::ShipState s = ship::ship_state(*scenario.ship, t);
-    landsim::msg::ShipState m;
-    m.step(k);
-    m.t(t);
-    m.touchdown_point({s.touchdown_point.x(), s.touchdown_point.y(), s.touchdown_point.z()});
-    m.velocity({s.velocity.x(), s.velocity.y(), s.velocity.z()});
-    m.course(s.course);
-    m.approach_heading(s.approach_heading);
+    auto m = services::ship_message(k, ship::ship_state(*scenario.ship, t));
     writer.write(m);
   }
   service.wait([] { return false; });  // stay until the run stops: the samples must be acknowledged

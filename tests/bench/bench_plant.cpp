@@ -27,6 +27,7 @@ const sim::Scenario& scenario() {
     const auto t = airframe::trim(x.aircraft, x.config(v), req);
     v.initial_state = t.x;
     v.initial_controls = t.u;
+    v.trim.reset();  // a given state (a trim request would be flown in the scenario's air)
     x.end_time = 150.0;
     x.frame = 0.01;
     x.stop_at_touchdown = false;
@@ -59,6 +60,7 @@ void BM_Run150sStillAir(benchmark::State& state) {
   const auto t = airframe::trim(s.aircraft, s.config(v), req);
   v.initial_state = t.x;
   v.initial_controls = t.u;
+  v.trim.reset();  // a given state (a trim request would be flown in the scenario's air)
   for (auto _ : state) {
     const auto r = sim::run_in_process(s, [](const sim::Sample& x) { benchmark::DoNotOptimize(x.x[0]); });
     if (r.diverged()) state.SkipWithError(r.vehicles.front().message.c_str());

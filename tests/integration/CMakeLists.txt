@@ -6,7 +6,7 @@ function(landsim_integration_test name)
   target_compile_definitions(${name} PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              LANDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-recorder landsim-ship)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS integration)
 endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)

@@ -81,7 +81,8 @@ TEST(Distributed, SharedWorldGivesEveryVehicleTheSameFieldAtTheSamePlaceAndTime)
   }
   ASSERT_EQ(checked.size(), 4u);
   EXPECT_GT(gust, 1.0);
-  for (const auto& [v, n] : checked) EXPECT_EQ(n, 1001) << "vehicle " << v;
+  // 1001 frames, and the air at the trim point (step −1) that the plant trims in (docs/topic-contract.md)
+  for (const auto& [v, n] : checked) EXPECT_EQ(n, 1002) << "vehicle " << v;
   // And the ship was there, every step.
   EXPECT_EQ(lines(dir + "/run/ship_state.csv").size(), 1002u);
   // No sample lost on the way to the recorder (it reports a gap, the start included, as an event).

@@ -18,7 +18,17 @@ Plant::Plant(const Aircraft& ac, const Configuration& cfg, ModelOptions opt, dou
   integrator_ = std::make_unique<FixedStepIntegrator>(kStateSize, rhs, gear);
 }
 
+PlantStep Plant::step(const State& x, const Controls& u, const atmosphere::AirData& air, double t) {
+  env_.held_density = air.density;
+  return integrate(x, u, air.wind, t);
+}
+
 PlantStep Plant::step(const State& x, const Controls& u, const Eigen::Vector3d& wind, double t) {
+  env_.held_density.reset();
+  return integrate(x, u, wind, t);
+}
+
+PlantStep Plant::integrate(const State& x, const Controls& u, const Eigen::Vector3d& wind, double t) {
   u_ = u;
   env_.wind = wind;
   PlantStep out{x, t};

@@ -31,11 +31,16 @@ control::AutolandMeasurement in_deck_axes(const control::AutolandMeasurement& wo
   return m;
 }
 
-Sample in_landing_axes(const Scenario& s, const Vehicle& v, const Sample& world) {
+Sample in_landing_axes(const Vehicle& v, const Sample& world, const std::optional<ship::ShipState>& ship) {
   if (!v.lands_on_deck()) return world;
+  if (!ship) throw std::runtime_error(v.name + ": a deck landing's sample needs the ship's state");
   Sample r = world;  // the pose only: no velocity is needed
-  r.x = with_deck_pose(world.x, deck_pose(ship::ship_state(*s.ship, world.t), world.x, Eigen::Vector3d::Zero()));
+  r.x = with_deck_pose(world.x, deck_pose(*ship, world.x, Eigen::Vector3d::Zero()));
   return r;
+}
+
+Sample in_landing_axes(const Scenario& s, const Vehicle& v, const Sample& world) {
+  return in_landing_axes(v, world, s.ship ? std::optional(ship::ship_state(*s.ship, world.t)) : std::nullopt);
 }
 
 }  // namespace landsim::sim

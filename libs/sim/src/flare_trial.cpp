@@ -30,6 +30,7 @@ FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const Touch
   const auto trim = glideslope_trim(s, v, v.pilot->approach_speed, 100.0);
   pilot_only.initial_state = trim.x;
   pilot_only.initial_controls = trim.u;
+  pilot_only.trim.reset();  // a given state from here
   nominal.vehicles = {pilot_only};
   return {nominal, tolerances};
 }

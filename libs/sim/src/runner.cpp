@@ -4,8 +4,13 @@
 #include <memory>
 
 #include "landsim/airframe/plant.hpp"
+#include "landsim/airframe/touchdown.hpp"
+#include "landsim/sim/arbiter.hpp"
+#include "landsim/sim/automatic_controls.hpp"
 #include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/pilot_controls.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
+#include "landsim/sim/vehicle_frame.hpp"
 
 namespace landsim::sim {
 
@@ -31,59 +36,82 @@ bool RunResult::diverged() const {
 
 namespace {
 
-// One vehicle's lockstep loop body, frame by frame.
+// One vehicle's lockstep loop body, frame by frame: the roles' step functions in the order of the distributed
+// frame — the plant's arbitration and state k, the atmosphere's air and the ship at k, the autopilot's and the
+// pilot's controls of k, the plant's frame k (DESIGN data flow).
 struct VehicleRun {
   const Scenario& s;
   const Vehicle& v;
   airframe::Plant plant;
-  ControlSource controls;
+  Arbiter arbiter;
+  AutomaticControls automatic;
+  std::optional<PilotControls> pilot;
   State x;
+  Controls flown;  // over the frame before
+  std::optional<control::AutolandMode> mode;  // the autoland's, after the step before
   bool done = false;
   VehicleResult result;
   ApproachMonitor monitor;
 
-  VehicleRun(const Scenario& scenario, const Vehicle& vehicle)
+  VehicleRun(const Scenario& scenario, const Vehicle& vehicle, const DesiredTrajectorySolver& desired)
       : s(scenario), v(vehicle),
         plant(s.aircraft, s.config(v), s.model, s.frame, s.atmosphere.density_model, s.stop_at_touchdown),
-        controls(s, v), x(v.initial_state) {
+        arbiter(v), automatic(s, v, desired) {
+    if (v.pilot) pilot.emplace(s, v);
+    const auto point = trim_point(v);
+    const InitialCondition start = initial_condition(s, v, point ? s.atmosphere.at(*point, 0.0) : atmosphere::AirData{});
+    x = start.x;
+    flown = start.u;
     result.vehicle = v.id;
   }
 
-  void frame(long k, long last_step, const SampleSink& sink) {
+  void frame(long k, const SampleSink& sink) {
     const double t = static_cast<double>(k) * s.frame;
-    const atmosphere::AirData air = s.atmosphere.at(Eigen::Vector3d(x[kXg], x[kYg], x[kZg]), t);
-    const Controls u = controls.step(t, x, air);
+    const ControlRole engaged = arbiter.decide(t, airframe::main_gear_height(x, s.aircraft), mode);
+    ControlInputs in{k, t, x, flown, s.atmosphere.at(Eigen::Vector3d(x[kXg], x[kYg], x[kZg]), t), std::nullopt, false};
+    if (s.ship) in.ship = ship::ship_state(*s.ship, t);
+    in.engaged = engaged == ControlRole::kAutopilot;
+    Controls u = automatic.step(in);
+    mode = automatic.mode();
+    if (pilot) {
+      in.engaged = engaged == ControlRole::kPilot;
+      const Controls pilot_u = pilot->step(in);
+      if (in.engaged) u = pilot_u;
+    }
+    const atmosphere::AirData& air = in.air;
     result.last = make_sample(v.id, k, t, x, u, air, derive(s, v, x, u, air));
-    result.last.pilot_engaged = controls.pilot_engaged();
+    result.last.pilot_engaged = engaged == ControlRole::kPilot;
     result.steps = k;
-    if (auto bad = divergence(s, v, t, k, x, u, air)) {
-      finish(EndReason::kDiverged, std::move(*bad), sink);
+    const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air);
+    flown = u;
+    if (out.end && *out.end != EndReason::kTouchdown) {  // found before the integration: x is still state k
+      finish(*out.end, out.message, in.ship, sink);
       return;
     }
-    if (k >= last_step) {
-      finish(EndReason::kEndTime, {}, sink);
-      return;
-    }
-    if (k % s.output_every == 0) record(result.last, sink);
-    const airframe::PlantStep next = plant.step(x, u, air.wind, t);
-    x = next.x;
-    if (next.touchdown) {
-      result.last = make_sample(v.id, k + 1, next.t, x, u, air, derive(s, v, x, u, air));
-      result.last.pilot_engaged = controls.pilot_engaged();
+    if (k % s.output_every == 0) record(result.last, in.ship, sink);
+    if (out.end) {
+      result.last = make_sample(v.id, k + 1, out.t, x, u, air, derive(s, v, x, u, air));
+      result.last.pilot_engaged = engaged == ControlRole::kPilot;
       result.steps = k + 1;
-      finish(EndReason::kTouchdown, {}, sink);
+      finish(EndReason::kTouchdown, {}, in.ship, sink);
     }
   }
 
-  void record(const Sample& sample, const SampleSink& sink) {
-    monitor.add(in_landing_axes(s, v, sample));
+  // ship: at the step of the frame's inputs, carried on to a touchdown inside the frame (as the recorder does).
+  Sample landing(const Sample& sample, const std::optional<ship::ShipState>& ship) const {
+    return in_landing_axes(v, sample, ship ? std::optional(ship::advanced(*ship, sample.t)) : std::nullopt);
+  }
+
+  void record(const Sample& sample, const std::optional<ship::ShipState>& ship, const SampleSink& sink) {
+    monitor.add(landing(sample, ship));
     sink(sample);
   }
 
-  void finish(EndReason reason, std::string message, const SampleSink& sink) {
+  void finish(EndReason reason, std::string message, const std::optional<ship::ShipState>& ship, const SampleSink& sink) {
     result.reason = reason;
     result.message = std::move(message);
-    record(result.last, sink);
+    record(result.last, ship, sink);
+    result.landing = landing(result.last, ship);
     result.approach = monitor.summary();
     done = true;
   }
@@ -92,13 +120,13 @@ struct VehicleRun {
 }  // namespace
 
 RunResult run_in_process(const Scenario& s, const SampleSink& sink) {
+  const DesiredTrajectorySolver desired = [&s](const Vehicle& v) { return solve_desired_trajectory(s, v); };
   std::vector<std::unique_ptr<VehicleRun>> runs;
-  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v));
-  const long last_step = std::lround(s.end_time / s.frame);
+  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired));
   for (long k = 0;; ++k) {
     bool all_done = true;
     for (auto& r : runs) {
-      if (!r->done) r->frame(k, last_step, sink);
+      if (!r->done) r->frame(k, sink);
       all_done = all_done && r->done;
     }
     if (all_done) break;

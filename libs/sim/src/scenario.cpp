@@ -364,8 +364,7 @@ Scenario load_scenario(const std::string& file) {
         if (std::abs(v.autoland->altitude - sa.altitude) > 1e-9)
           throw f.child("autoland").error("altitude", "must equal the ship_approach's: the line is joined at it");
         // Still air as it moves over the deck: −WK in the deck's axes.
-        v.nominal_wind = ship::deck_relative(ship::ship_state(*s.ship, 0.0), Eigen::Vector3d::Zero(),
-                                             Eigen::Vector3d::Zero(), 0.0).velocity;
+        v.nominal_wind = ship::air_over_deck(ship::ship_state(*s.ship, 0.0));
       }
     }
     if (f.has("pilot")) v.pilot = read_pilot(f.child("pilot"));

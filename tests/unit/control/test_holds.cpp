@@ -25,6 +25,7 @@ sim::Scenario level_flight(control::HoldTargets targets, double seconds) {
   const auto t = airframe::trim(s.aircraft, s.config(v), req);
   v.initial_state = t.x;
   v.initial_controls = t.u;
+  v.trim.reset();  // a given state (a trim request would be flown in the scenario's air)
   v.autopilot = targets;
   s.end_time = seconds;
   return s;

@@ -23,6 +23,7 @@ void retrim(sim::Scenario& s, airframe::TrimRequest req) {
   const auto t = airframe::trim(s.aircraft, s.config(v), req);
   v.initial_state = t.x;
   v.initial_controls = t.u;
+  v.trim.reset();  // a given state (a trim request would be flown in the scenario's air)
   v.trim = req;
 }
 

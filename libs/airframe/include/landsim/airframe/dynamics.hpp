@@ -4,6 +4,7 @@
 // Corrections of the printed equations (SPEC §1): thrust P·sin φp in V̇y1; V̇z1 = Z1/m − ωx1·Vy1 + ωy1·Vx1 + g·cosϑ·sinγ;
 // full Euler moment equations I·ω̇ + ω×(I·ω) = M, with a switch that drops ω×(I·ω) (the printed form).
 #include <cmath>
+#include <optional>
 
 #include "landsim/airframe/aircraft.hpp"
 #include "landsim/airframe/air_relative.hpp"
@@ -15,11 +16,13 @@
 namespace landsim::airframe {
 
 // What the plant receives per step besides its state and controls (SPEC §2): the wind at the aircraft
-// (runway axes) and its rate along the path (used for α̇, β̇), and the density law.
+// (runway axes) and its rate along the path (used for α̇, β̇), and the density: the law of the height, or the
+// atmosphere's figure at the vehicle held over the frame as its wind is (the plant flies AirData(i, k): docs/topic-contract.md).
 struct Environment {
   Eigen::Vector3d wind = Eigen::Vector3d::Zero();
   Eigen::Vector3d wind_rate = Eigen::Vector3d::Zero();
   atmosphere::DensityModel density = atmosphere::DensityModel::kSeedLaw;
+  std::optional<double> held_density;  // kg/m³: replaces the law when set
 };
 
 struct ModelOptions {
@@ -67,7 +70,7 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   e.beta = air.beta;
   const T ca = cos(e.alpha_fuselage), sa = sin(e.alpha_fuselage);
 
-  e.density = atmosphere::density(env.density, x[kYg]);
+  e.density = env.held_density ? T(*env.held_density) : atmosphere::density(env.density, x[kYg]);
   e.dynamic_pressure = 0.5 * e.density * V * V;
   const T qs = e.dynamic_pressure * ac.wing_area;
   e.thrust = u[kThrottle] * ac.thrust_max * pow(e.density / kSeaLevelDensity, 0.75);  // [A] §2

@@ -1,10 +1,11 @@
 #pragma once
-// One vehicle's plant step (DESIGN data flow, step 4): from state x_k, controls u_k and the air data of step k,
-// integrate one frame with ARKode ERKStep (RK4, fixed step) and stop inside the frame at touchdown (SPEC §1).
+// One vehicle's plant step (DESIGN data flow, step 4): from state x_k, controls u_k and the air data of step k (wind
+// and density held over the frame), integrate one frame with ARKode ERKStep (RK4, fixed step) and stop inside the frame at touchdown (SPEC §1).
 // The in-process runner and the plant service call exactly this, in the same order.
 #include <memory>
 
 #include "landsim/airframe/dynamics.hpp"
+#include "landsim/atmosphere/wind_field.hpp"
 #include "landsim/core/fixed_step_integrator.hpp"
 
 namespace landsim::airframe {
@@ -20,10 +21,14 @@ class Plant {
   Plant(const Aircraft& ac, const Configuration& cfg, ModelOptions opt, double frame,
         atmosphere::DensityModel density = atmosphere::DensityModel::kSeedLaw, bool stop_at_touchdown = true);
 
+  // A run's frame: the atmosphere's AirData(i, k), wind and density held over the frame.
+  PlantStep step(const State& x, const Controls& u, const atmosphere::AirData& air, double t);
+  // A model's frame in a given wind, the density from the law of the height (trials, model tests).
   PlantStep step(const State& x, const Controls& u, const Eigen::Vector3d& wind, double t);
   double frame() const { return frame_; }
 
  private:
+  PlantStep integrate(const State& x, const Controls& u, const Eigen::Vector3d& wind, double t);
   const Aircraft& ac_;
   const Configuration& cfg_;
   ModelOptions opt_;

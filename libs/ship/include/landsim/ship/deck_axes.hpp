@@ -37,4 +37,10 @@ inline DeckRelative deck_relative(const ShipState& ship, const Eigen::Vector3d& 
           std::remainder(heading - ship.approach_heading, 2.0 * M_PI)};
 }
 
+// Still air as it moves over the deck, in the deck's axes: −WK along and across the line (the nominal air of a deck
+// landing, Vehicle::nominal_wind).
+inline Eigen::Vector3d air_over_deck(const ShipState& ship) {
+  return deck_relative(ship, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0).velocity;
+}
+
 }  // namespace landsim::ship

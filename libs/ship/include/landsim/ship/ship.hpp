@@ -31,4 +31,10 @@ inline ShipState ship_state(const ShipParameters& p, double t) {
   return {t, p.start + v * t, v, p.course, p.course + p.approach_bearing};
 }
 
+// The state a time t after a published one (a touchdown inside a frame): carried on at its velocity, straight.
+inline ShipState advanced(const ShipState& s, double t) {
+  if (t == s.t) return s;
+  return {t, s.touchdown_point + s.velocity * (t - s.t), s.velocity, s.course, s.approach_heading};
+}
+
 }  // namespace landsim::ship

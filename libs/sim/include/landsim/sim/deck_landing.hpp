@@ -21,6 +21,8 @@ control::AutolandMeasurement in_deck_axes(const control::AutolandMeasurement& wo
 
 // The sample in the axes of the vehicle's landing: the deck's at the sample's time for a deck landing, else as it is.
 // Position and heading change; the body velocities stay the earth-relative ones of the state.
+// The ship's state at the sample's time is the one given (the ship's topic), or the scenario's ship's.
+Sample in_landing_axes(const Vehicle& v, const Sample& world, const std::optional<ship::ShipState>& ship);
 Sample in_landing_axes(const Scenario& s, const Vehicle& v, const Sample& world);
 
 }  // namespace landsim::sim

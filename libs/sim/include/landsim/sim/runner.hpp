@@ -46,6 +46,7 @@ struct VehicleResult {
   EndReason reason = EndReason::kEndTime;
   std::string message;  // for kDiverged: what, when
   Sample last;          // the final sample (the touchdown state for kTouchdown)
+  Sample landing;       // the same in the landing's axes (the deck's at its time, for a deck landing)
   long steps = 0;
   ApproachSummary approach;
 };

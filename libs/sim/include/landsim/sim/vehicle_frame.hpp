@@ -1,0 +1,34 @@
+#pragma once
+// The plant's part of frame k (DESIGN data flow steps 1 and 4), in the one order the in-process runner and
+// landsim-plant share: the state checked (validity, the end time), integrated over the frame with the engaged
+// controls and the air data of step k, the touchdown found inside the frame (SPEC §1).
+#include <optional>
+#include <string>
+
+#include "landsim/airframe/plant.hpp"
+#include "landsim/sim/runner.hpp"
+
+namespace landsim::sim {
+
+struct FrameOutcome {
+  std::optional<EndReason> end;  // the vehicle's run ends in this frame
+  std::string message;           // kDiverged: what, when
+  double t = 0;                  // of the state after the frame (the touchdown time inside it)
+};
+
+// Frame k of vehicle v from state x (replaced by the state at its end): ends with kDiverged or kEndTime before the
+// integration, with kTouchdown after it when the main gear touched inside the frame.
+FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
+                       const atmosphere::AirData& air);
+
+// The state and controls at step 0: the trim of the scenario's request in the air the atmosphere gives at the trim
+// point at t = 0 (AirData(i, −1) in a distributed run), or the scenario's given state.
+struct InitialCondition {
+  State x;
+  Controls u;
+};
+InitialCondition initial_condition(const Scenario& s, const Vehicle& v, const atmosphere::AirData& air_at_trim_point);
+// Where the trim of a vehicle is made (its Xg, Yg, Zg at t = 0); none for a given state.
+std::optional<Eigen::Vector3d> trim_point(const Vehicle& v);
+
+}  // namespace landsim::sim

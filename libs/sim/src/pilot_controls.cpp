@@ -1,0 +1,29 @@
+#include "landsim/sim/pilot_controls.hpp"
+
+#include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/vehicle_step.hpp"
+
+namespace landsim::sim {
+
+// A vehicle with nothing automatic is his from the start: nothing to take over from.
+PilotControls::PilotControls(const Scenario& s, const Vehicle& v) : s_(s), v_(v), flying_(!v.autoland && !v.autopilot) {}
+
+Controls PilotControls::step(const ControlInputs& in) {
+  if (!pilot_) {  // his trims along the glideslope (SPEC §9's δB_trim(θ = −3°)), in the nominal air of his landing
+    const Vehicle flown = as_flown(v_, in);
+    pilot::GlideslopeTrim elevator;
+    for (double h : {0.0, 150.0, 300.0, 600.0, 1200.0})
+      elevator.emplace_back(h, glideslope_trim(s_, flown, v_.pilot->approach_speed, h).u[kElevator]);
+    pilot_.emplace(*v_.pilot, glideslope_trim(s_, flown, v_.pilot->approach_speed, 150.0).u, elevator, s_.frame);
+  }
+  control::AutolandMeasurement m = measure(s_, v_, in);  // in the landing's axes: the runway's or the deck's
+  if (v_.lands_on_deck()) m = in_deck_axes(m, *in.ship);
+  Controls u = pilot_->step(m);
+  if (in.engaged && !flying_) {
+    u = pilot_->take_over(in.flown);  // the levers where the automatics left them
+    flying_ = true;
+  }
+  return u;
+}
+
+}  // namespace landsim::sim

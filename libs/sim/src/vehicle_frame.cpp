@@ -1,0 +1,44 @@
+#include "landsim/sim/vehicle_frame.hpp"
+
+#include <cmath>
+
+#include "landsim/airframe/trim.hpp"
+#include "landsim/sim/vehicle_step.hpp"
+
+namespace landsim::sim {
+
+FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
+                       const atmosphere::AirData& air) {
+  const double t = static_cast<double>(k) * s.frame;
+  FrameOutcome out{std::nullopt, {}, t};
+  if (auto bad = divergence(s, v, t, k, x, u, air)) {
+    out.end = EndReason::kDiverged;
+    out.message = std::move(*bad);
+    return out;
+  }
+  if (k >= std::lround(s.end_time / s.frame)) {
+    out.end = EndReason::kEndTime;
+    return out;
+  }
+  const airframe::PlantStep next = plant.step(x, u, air, t);
+  x = next.x;
+  out.t = next.t;
+  if (next.touchdown) out.end = EndReason::kTouchdown;
+  return out;
+}
+
+std::optional<Eigen::Vector3d> trim_point(const Vehicle& v) {
+  if (!v.trim) return std::nullopt;
+  return Eigen::Vector3d(v.trim->x, v.trim->height, v.trim->z);
+}
+
+InitialCondition initial_condition(const Scenario& s, const Vehicle& v, const atmosphere::AirData& air_at_trim_point) {
+  // The scenario's trim was made in its own atmosphere's air there: the same air gives the same trim.
+  if (!v.trim || air_at_trim_point.wind == v.trim->environment.wind) return {v.initial_state, v.initial_controls};
+  airframe::TrimRequest req = *v.trim;
+  req.environment.wind = air_at_trim_point.wind;
+  const airframe::TrimResult r = airframe::trim(s.aircraft, s.config(v), req, s.model);
+  return {r.x, r.u};
+}
+
+}  // namespace landsim::sim
