@@ -60,6 +60,13 @@ struct VehicleRecord {
   std::map<std::string, long> last_step;  // per topic, for gap detection
 };
 
+// An empty text field as "none" (no autoland mode; the trim point's state has no source): a CSV row never ends in
+// an empty field.
+template <class Text>
+const char* or_none(const Text& t) {
+  return t.size() ? t.c_str() : "none";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -139,7 +146,7 @@ int main(int argc, char** argv) try {
                      m.vehicle(), static_cast<long long>(m.step()), m.t(), m.x()[0], m.x()[1], m.x()[2], m.x()[3],
                      m.x()[4], m.x()[5], m.x()[6], m.x()[7], m.x()[8], m.x()[9], m.x()[10], m.x()[11],
                      m.gear_height(), m.climb_rate(), m.touchdown() ? 1 : 0, m.u()[0], m.u()[1], m.u()[2], m.u()[3],
-                     m.engaged().c_str());
+                     or_none(m.engaged()));
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end() && m.step() >= 0) {  // −1: the trim point
         gap(it->second, "vehicle_state", m.step());
         it->second.states[m.step()] = m;
@@ -156,7 +163,7 @@ int main(int argc, char** argv) try {
     for (auto& m : co) {
       controls_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%s", m.vehicle(), static_cast<long long>(m.step()),
                         m.t(), m.u()[0], m.u()[1], m.u()[2], m.u()[3], m.source().c_str(), m.engaged() ? 1 : 0,
-                        m.mode().c_str());
+                        or_none(m.mode()));
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end()) {
         gap(it->second, "controls/" + m.source().to_string(), m.step());
         if (m.step() >= 0) it->second.controls[m.source().to_string()][m.step()] = m;

@@ -12,6 +12,10 @@ endfunction()
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
 landsim_integration_test(test_interop test_interop.cpp)
+# docs/topic-contract.md: a service of the run replaced by one started by hand.
+landsim_integration_test(test_swap test_swap.cpp)
+target_link_libraries(test_swap PRIVATE landsim_dds)
+add_dependencies(test_swap landsim-pilot)
 add_dependencies(test_interop landsim-cyclone-consumer)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)
