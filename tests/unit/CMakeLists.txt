@@ -51,3 +51,7 @@ landsim_library_tool(pilot_identification_report landsim_pilot pilot/pilot_ident
 landsim_unit_test(test_optim optim/test_rosenbrock.cpp optim/test_capture_gradient.cpp optim/test_capture_h1.cpp
                   optim/test_inverse.cpp)
 target_link_libraries(test_optim PRIVATE landsim_optim)
+# services/common/messages.hpp: the topic samples to the libraries' types and back.
+add_executable(test_messages services/test_messages.cpp)
+target_link_libraries(test_messages PRIVATE landsim_service_common GTest::gtest_main)
+gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
