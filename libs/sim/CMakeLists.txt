@@ -1,8 +1,17 @@
-add_library(landsim_sim src/quantity.cpp src/fields.cpp src/aircraft_file.cpp src/scenario.cpp src/runner.cpp
-                       src/csv_writer.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
-                       src/flare_trial.cpp src/desired_trajectory.cpp
-                       src/takeover_study.cpp src/deck_landing.cpp
-                       src/control_inputs.cpp src/automatic_controls.cpp src/pilot_controls.cpp src/arbiter.cpp
-                       src/vehicle_frame.cpp)
-target_include_directories(landsim_sim PUBLIC include)
-target_link_libraries(landsim_sim PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship landsim_optim yaml-cpp)
+# libs/sim in three parts, so that each service links only what it uses:
+# the scenario and aircraft files (YAML kept private: src/fields.hpp) …
+add_library(landsim_scenario src/quantity.cpp src/fields.cpp src/aircraft_file.cpp src/scenario.cpp)
+target_include_directories(landsim_scenario PUBLIC include)
+target_link_libraries(landsim_scenario PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship
+                                       PRIVATE yaml-cpp)
+# … the simulation: the control sources, the arbitration, the frame, the runner, recording, touchdown evaluation …
+add_library(landsim_simulation src/runner.cpp src/csv_writer.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
+                               src/deck_landing.cpp src/control_inputs.cpp src/automatic_controls.cpp
+                               src/pilot_controls.cpp src/arbiter.cpp src/vehicle_frame.cpp)
+target_link_libraries(landsim_simulation PUBLIC landsim_scenario)
+# … and the studies: flare trials, the anthropocentric desired trajectory (the optimizer), the takeover study.
+add_library(landsim_studies src/flare_trial.cpp src/desired_trajectory.cpp src/takeover_study.cpp)
+target_link_libraries(landsim_studies PUBLIC landsim_simulation landsim_optim)
+# All of it (the tests, the orchestrator).
+add_library(landsim_sim INTERFACE)
+target_link_libraries(landsim_sim INTERFACE landsim_studies)

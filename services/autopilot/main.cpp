@@ -5,6 +5,7 @@
 
 #include "control_service.hpp"
 #include "landsim/sim/automatic_controls.hpp"
+#include "landsim/sim/desired_trajectory.hpp"
 
 using namespace landsim;
 

@@ -5,9 +5,7 @@
 #include <vector>
 
 #include "landsim/dds/service.hpp"
-#include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
-#include "landsim/sim/vehicle_step.hpp"
 #include "messages.hpp"
 
 namespace landsim::services {

@@ -15,6 +15,7 @@
 #include "landsim/core/units.hpp"
 #include "landsim/sim/aircraft_file.hpp"
 #include "landsim/sim/csv_writer.hpp"
+#include "landsim/sim/desired_trajectory.hpp"
 #include "landsim/sim/input_error.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "design_report.hpp"
@@ -54,7 +55,7 @@ int run_in_process(const sim::Scenario& s, const std::string& out) {
       next_report += s.end_time / 10.0;
     }
   };
-  const sim::RunResult r = sim::run_in_process(s, sink);
+  const sim::RunResult r = sim::run_in_process(s, sink, sim::desired_trajectory_solver(s));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   orchestrator::write_summary(out, s, r, wall);
   std::cout << "run " << file << " -> " << out << " (in-process)\n" << orchestrator::summary_table(s, r);

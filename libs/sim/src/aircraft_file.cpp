@@ -1,6 +1,6 @@
 #include "landsim/sim/aircraft_file.hpp"
 
-#include "landsim/sim/fields.hpp"
+#include "fields.hpp"
 
 namespace landsim::sim {
 namespace {

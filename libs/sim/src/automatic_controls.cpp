@@ -10,7 +10,6 @@
 #include "landsim/control/ship_line_guidance.hpp"
 #include "landsim/core/units.hpp"
 #include "landsim/sim/deck_landing.hpp"
-#include "landsim/sim/desired_trajectory.hpp"
 #include "landsim/sim/vehicle_step.hpp"
 
 namespace landsim::sim {
@@ -57,6 +56,7 @@ AutolandPlan autoland_plan(const Scenario& s, const Vehicle& v, const StartOfFli
   AutolandPlan p{design_at(s, v, f), *v.autoland, 0.0};
   p.ny_trim = airframe::evaluate<double>(f.x0, f.u0, f.air, s.aircraft, s.config(v), s.model).normal_load_factor;
   if (v.anthropocentric) {
+    if (!desired) throw std::invalid_argument(v.name + ": an anthropocentric autoland needs its desired trajectory solved");
     const DesiredTrajectory d = desired(v);
     p.settings.flare = d.flare;
     if (!v.lands_on_deck()) p.settings.capture = d.capture;
@@ -191,12 +191,6 @@ std::unique_ptr<AutomaticMode> mode_for(const Scenario& s, const Vehicle& v, con
 }
 
 }  // namespace
-
-DesiredTrajectory solve_desired_trajectory(const Scenario& s, const Vehicle& v) {
-  DesiredTrajectory d{anthropocentric_flare(s, v).law, std::nullopt};
-  if (!v.lands_on_deck()) d.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v).path;
-  return d;
-}
 
 AutomaticControls::AutomaticControls(const Scenario& s, const Vehicle& v, DesiredTrajectorySolver desired)
     : s_(s), v_(v), desired_(std::move(desired)) {}

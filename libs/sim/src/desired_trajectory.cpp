@@ -82,4 +82,14 @@ PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v) {
   return c;
 }
 
+DesiredTrajectory solve_desired_trajectory(const Scenario& s, const Vehicle& v) {
+  DesiredTrajectory d{anthropocentric_flare(s, v).law, std::nullopt};
+  if (!v.lands_on_deck()) d.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v).path;
+  return d;
+}
+
+DesiredTrajectorySolver desired_trajectory_solver(const Scenario& s) {
+  return [&s](const Vehicle& v) { return solve_desired_trajectory(s, v); };
+}
+
 }  // namespace landsim::sim

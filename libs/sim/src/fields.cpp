@@ -1,4 +1,4 @@
-#include "landsim/sim/fields.hpp"
+#include "fields.hpp"
 
 #include <fstream>
 #include <utility>

@@ -119,8 +119,7 @@ struct VehicleRun {
 
 }  // namespace
 
-RunResult run_in_process(const Scenario& s, const SampleSink& sink) {
-  const DesiredTrajectorySolver desired = [&s](const Vehicle& v) { return solve_desired_trajectory(s, v); };
+RunResult run_in_process(const Scenario& s, const SampleSink& sink, const DesiredTrajectorySolver& desired) {
   std::vector<std::unique_ptr<VehicleRun>> runs;
   for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired));
   for (long k = 0;; ++k) {

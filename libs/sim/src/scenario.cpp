@@ -6,7 +6,7 @@
 #include "landsim/ship/deck_axes.hpp"
 #include "landsim/sim/aircraft_file.hpp"
 #include "landsim/pilot/parameter_ranges.hpp"
-#include "landsim/sim/fields.hpp"
+#include "fields.hpp"
 
 namespace landsim::sim {
 namespace {

@@ -19,7 +19,8 @@ History fly(const Scenario& s, const Vehicle& v) {
   one.vehicles = {v};
   one.output_every = 1;
   History h;
-  h.result = run_in_process(one, [&](const Sample& x) { h.samples.push_back(x); }).vehicles.front();
+  h.result = run_in_process(one, [&](const Sample& x) { h.samples.push_back(x); }, desired_trajectory_solver(one))
+                 .vehicles.front();
   return h;
 }
 

@@ -49,7 +49,7 @@ const Flights& flights() {
     out.capture = sim::anthropocentric_capture(out.scenario, a);
     sim::run_in_process(out.scenario, [&](const sim::Sample& x) {
       out.samples[out.scenario.vehicles.at(x.vehicle - 1).name].push_back(x);
-    });
+    }, sim::desired_trajectory_solver(out.scenario));
     return out;
   }();
   return f;

@@ -4,6 +4,8 @@
 // (docs/tools/plot_ship_landing.py).
 #include <gtest/gtest.h>
 
+#include "landsim/sim/desired_trajectory.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -50,7 +52,7 @@ std::map<int, double> joined_at(const sim::Scenario& s) {
     const sim::Sample d = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
     if (std::abs(d.x[kZg]) >= 15.0) at.erase(x.vehicle);
     else if (!at.count(x.vehicle)) at[x.vehicle] = d.x[kXg];
-  });
+  }, sim::desired_trajectory_solver(s));
   return at;
 }
 
@@ -92,7 +94,7 @@ TEST(DeckLanding, EveryVariantJoinsTheLineBehindTheShipAndLandsOnTheDeck) {
     last_u[x.vehicle] = x.u;
     if (std::abs(d.x[kZg]) >= 15.0) joined_at.erase(x.vehicle);
     else if (!joined_at.count(x.vehicle)) joined_at[x.vehicle] = d.x[kXg];
-  });
+  }, sim::desired_trajectory_solver(s));
   for (const auto& v : r.vehicles) {
     const sim::Vehicle& vehicle = s.vehicle(v.vehicle);
     ASSERT_EQ(v.reason, sim::EndReason::kTouchdown) << vehicle.name << ": " << v.message;
@@ -131,7 +133,7 @@ TEST(DeckLanding, ATakeoverBeforeTheHandOverWaitsForIt) {
   std::optional<sim::Sample> first_engaged;
   sim::run_in_process(s, [&](const sim::Sample& x) {
     if (x.pilot_engaged && !first_engaged) first_engaged = sim::in_landing_axes(s, s.vehicle(x.vehicle), x);
-  });
+  }, sim::desired_trajectory_solver(s));
   ASSERT_TRUE(first_engaged.has_value());
   std::printf("the pilot takes over at t = %.1f s, Z %.1f m, bank %.2f deg\n", first_engaged->t, first_engaged->x[kZg],
               first_engaged->x[kGamma] / units::kDeg);

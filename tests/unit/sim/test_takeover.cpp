@@ -3,6 +3,8 @@
 // along the approach (deploy/scenarios/takeover_study.yaml, docs/pilot-landing.md).
 #include <gtest/gtest.h>
 
+#include "landsim/sim/desired_trajectory.hpp"
+
 #include <cstdio>
 #include <map>
 
@@ -24,7 +26,7 @@ TEST(Takeover, ThePilotFliesFromTheTakeoverOnAndTheThrottleLeverDoesNotJump) {
   s.vehicles[0].takeover = sim::Takeover{};
   s.vehicles[0].takeover->time = 190.0;
   std::vector<sim::Sample> samples;
-  sim::run_in_process(s, [&](const sim::Sample& x) { samples.push_back(x); });
+  sim::run_in_process(s, [&](const sim::Sample& x) { samples.push_back(x); }, sim::desired_trajectory_solver(s));
   std::size_t first = 0;
   while (first < samples.size() && !samples[first].pilot_engaged) ++first;
   ASSERT_LT(first, samples.size());

@@ -20,9 +20,8 @@ struct DesiredTrajectory {
   control::FlareLaw flare;
   std::optional<control::CapturePath> capture;
 };
+// The library's is sim::solve_desired_trajectory (desired_trajectory.hpp); a distributed run's autopilot asks trajopt.
 using DesiredTrajectorySolver = std::function<DesiredTrajectory(const Vehicle& as_flown)>;
-// The library's solution (desired_trajectory.hpp): the vehicle's pilot_capture when given.
-DesiredTrajectory solve_desired_trajectory(const Scenario& s, const Vehicle& v);
 
 class AutomaticMode;
 

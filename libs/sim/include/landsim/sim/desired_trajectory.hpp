@@ -6,6 +6,7 @@
 // flown by the autoland as a path (docs/pilot-landing.md, "The pilot's glideslope capture").
 #include "landsim/control/capture_path.hpp"
 #include "landsim/optim/gradient_method.hpp"
+#include "landsim/sim/automatic_controls.hpp"
 #include "landsim/sim/scenario.hpp"
 
 namespace landsim::sim {
@@ -41,5 +42,11 @@ PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead
 // glideslope's (|offset| ≤ 0.1 m, secant iteration from 500 m and 1000 m; docs/pilot-landing.md). Throws what
 // pilot_capture_from throws, and std::runtime_error if no such lead is found in 8 solutions.
 PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v);
+
+// The desired trajectory a run's anthropocentric autoland flies (automatic_controls.hpp): the flare of
+// anthropocentric_flare and, on a runway, the path of anthropocentric_capture (or the vehicle's pilot_capture).
+DesiredTrajectory solve_desired_trajectory(const Scenario& s, const Vehicle& v);
+// The same as the in-process runner's solver for the scenario's vehicles.
+DesiredTrajectorySolver desired_trajectory_solver(const Scenario& s);
 
 }  // namespace landsim::sim

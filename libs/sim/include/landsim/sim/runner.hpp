@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "landsim/atmosphere/wind_field.hpp"
+#include "landsim/sim/automatic_controls.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/vehicle_step.hpp"
 
@@ -58,7 +59,8 @@ struct RunResult {
 
 using SampleSink = std::function<void(const Sample&)>;
 
-// Runs every vehicle to its end; every output_every-th frame and each vehicle's final one go to the sink.
-RunResult run_in_process(const Scenario& scenario, const SampleSink& sink);
+// Runs every vehicle to its end; every output_every-th frame and each vehicle's final one go to the sink. An
+// anthropocentric vehicle's desired trajectory comes from `desired` (sim::solve_desired_trajectory).
+RunResult run_in_process(const Scenario& scenario, const SampleSink& sink, const DesiredTrajectorySolver& desired = {});
 
 }  // namespace landsim::sim
