@@ -1,6 +1,7 @@
 // landsim-ship (SPEC §4): the ship's state at every granted step.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "service_scenario.hpp"
@@ -13,7 +14,9 @@ int main(int argc, char** argv) try {
   if (!scenario.ship) throw std::runtime_error("the scenario has no ship");
   landsim::dds::Service service(options);
   landsim::dds::Writer<landsim::msg::ShipState> writer(service.participant());
-  service.announce_ready([&] { return writer.matched() >= 1; });  // recorder
+  // recorder, autopilot and, with a pilot, the pilot: each must have matched before step 0 is written (volatile)
+  const int pilots = std::any_of(scenario.vehicles.begin(), scenario.vehicles.end(), [](const auto& v) { return v.pilot.has_value(); });
+  service.announce_ready([&] { return writer.matched() >= 2 + pilots; });
 
   const long last = std::lround(scenario.end_time / scenario.frame);
   for (long k = 0; k <= last; ++k) {
