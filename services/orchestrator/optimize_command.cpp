@@ -89,7 +89,11 @@ void print_reply(const Reply& r, std::ostream& out) {
       out << buf;
     }
   }
-  if (!r.controls().empty()) {
+  if (r.kind() == "desired_trajectory") {  // the capture path: x, y and the slope in controls (docs/trajopt.md)
+    if (!r.x().empty())
+      out << "capture path: " << r.x().size() << " samples, Xg " << r.x().front() << " .. " << r.x().back()
+          << " m, height " << r.y().front() << " .. " << r.y().back() << " m\n";
+  } else if (!r.controls().empty()) {
     const bool capture = r.kind() == "glideslope_capture";
     out << (capture ? "controls (node: dT, dB rad, dH rad, dA rad):\n" : "k1..k7, nu1..nu5:\n");
     const std::size_t per = capture ? 4 : r.controls().size();
@@ -117,6 +121,11 @@ void write_trajectory(const Reply& r, const std::string& file) {
   std::ofstream csv(file);
   if (!csv) throw std::runtime_error(file + ": cannot write");
   csv.precision(17);
+  if (r.kind() == "desired_trajectory") {
+    csv << "x,height,slope\n";
+    for (std::size_t i = 0; i < r.x().size(); ++i) csv << r.x()[i] << "," << r.y()[i] << "," << r.controls()[i] << "\n";
+    return;
+  }
   csv << "t,x,y,z,heading\n";
   for (std::size_t i = 0; i < r.t().size(); ++i)
     csv << r.t()[i] << "," << r.x()[i] << "," << r.y()[i] << "," << r.z()[i] << "," << r.heading()[i] << "\n";
@@ -128,10 +137,13 @@ std::chrono::milliseconds ms(double seconds) { return std::chrono::milliseconds(
 
 CLI::App* add_optimize_command(CLI::App& app, OptimizeOptions& o) {
   auto* cmd = app.add_subcommand("optimize", "send one request to landsim-trajopt and print the reply (docs/trajopt.md)");
-  cmd->add_option("kind", o.kind, "ship_guidance | glideslope_capture | identify_criterion")->required();
+  cmd->add_option("kind", o.kind, "ship_guidance | glideslope_capture | identify_criterion | desired_trajectory")
+      ->required();
   cmd->add_option("--param,-p", o.params, "name=value (SI units), repeatable or comma-separated")->delimiter(',');
   cmd->add_option("--params-file", o.params_file, "YAML map of name: value")->check(CLI::ExistingFile);
   cmd->add_option("--record", o.record, "identify_criterion: CSV of t, 12 states, 4 controls")->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", o.scenario, "the scenario of the trajopt started here (desired_trajectory)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--domain", o.domain, "DDS domain id (default: a free one, with a trajopt of our own)")
       ->check(CLI::Range(0, 232));
   cmd->add_flag("--attach", o.attach, "require a trajopt already answering on --domain (start none)");
@@ -146,6 +158,10 @@ CLI::App* add_optimize_command(CLI::App& app, OptimizeOptions& o) {
 int optimize(const OptimizeOptions& o) {
   if (o.attach && o.domain < 0) {
     std::cerr << "landsim optimize: --attach needs --domain\n";
+    return 2;
+  }
+  if (o.attach && !o.scenario.empty()) {
+    std::cerr << "landsim optimize: --scenario is for a trajopt started here; with --attach the running one's counts\n";
     return 2;
   }
   Request q;
@@ -167,7 +183,9 @@ int optimize(const OptimizeOptions& o) {
     }
     const std::string log =
         (std::filesystem::temp_directory_path() / ("landsim-trajopt-" + std::to_string(getpid()) + ".log")).string();
-    own.spawn("trajopt", service_path("trajopt"), {"--domain", std::to_string(domain)}, log);
+    std::vector<std::string> args{"--domain", std::to_string(domain)};
+    if (!o.scenario.empty()) args.insert(args.end(), {"--scenario", o.scenario});
+    own.spawn("trajopt", service_path("trajopt"), args, log);
     if (!o.quiet) std::cerr << "landsim optimize: started landsim-trajopt on domain " << domain << " (log " << log << ")\n";
     if (!client.connect(std::chrono::seconds(30))) {
       const auto dead = own.reap();
@@ -175,6 +193,8 @@ int optimize(const OptimizeOptions& o) {
                 << (dead ? " (" + Processes::describe(*dead) + ")" : "") << "; see " << log << "\n";
       return 4;
     }
+  } else if (!o.scenario.empty() && !o.quiet) {
+    std::cerr << "landsim optimize: --scenario not used: a trajopt answers on domain " << domain << " already\n";
   }
   Reply r;
   try {

@@ -1,12 +1,13 @@
 # landsim-trajopt (docs/trajopt.md) and its requester, which `landsim optimize`, the tests and the benchmark use.
 find_package(Threads REQUIRED)
-add_library(landsim_trajopt_client client.cpp)
+# The client links no model library beyond libs/control's types (a run's services ask it for the desired trajectory).
+add_library(landsim_trajopt_client client.cpp reply.cpp desired_trajectory_reply.cpp desired_trajectory_client.cpp)
 target_include_directories(landsim_trajopt_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(landsim_trajopt_client PUBLIC landsim_dds)
+target_link_libraries(landsim_trajopt_client PUBLIC landsim_dds landsim_control)
 
-add_executable(landsim-trajopt main.cpp named_parameters.cpp reply.cpp ship_guidance.cpp glideslope_capture.cpp
-                               identify_criterion.cpp)
-target_link_libraries(landsim-trajopt PRIVATE landsim_dds landsim_sim landsim_guidance landsim_optim CLI11::CLI11
-                                              spdlog::spdlog Threads::Threads)
+add_executable(landsim-trajopt main.cpp named_parameters.cpp ship_guidance.cpp glideslope_capture.cpp
+                               identify_criterion.cpp desired_trajectory.cpp)
+target_link_libraries(landsim-trajopt PRIVATE landsim_trajopt_client landsim_dds landsim_sim landsim_guidance
+                                              landsim_optim CLI11::CLI11 spdlog::spdlog Threads::Threads)
 target_compile_definitions(landsim-trajopt PRIVATE
   LANDSIM_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/deploy/aircraft/b747-100.yaml")

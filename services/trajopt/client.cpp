@@ -16,9 +16,13 @@ Request make_request(const std::string& kind, const std::vector<std::pair<std::s
 
 OptimizationClient::OptimizationClient(int domain, const std::string& requester)
     : requester_(requester.substr(0, 48)),
-      participant_(domain, requester),
+      own_(std::make_unique<landsim::dds::Participant>(domain, requester)),
+      participant_(*own_),
       requests_(participant_),
       replies_(participant_) {}
+
+OptimizationClient::OptimizationClient(landsim::dds::Participant& participant, const std::string& requester)
+    : requester_(requester.substr(0, 48)), participant_(participant), requests_(participant_), replies_(participant_) {}
 
 void OptimizationClient::sort_replies() {
   for (auto& r : replies_.pending())

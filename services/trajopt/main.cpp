@@ -1,15 +1,18 @@
 // landsim-trajopt (DESIGN "Processes": trajopt answers requests by request id from any process, any time; one
 // process serves all vehicles). Reads landsim/optimization_request, answers on landsim/optimization_reply:
-// ship_guidance (SPEC §14) at once on this loop, glideslope_capture (§11) and identify_criterion (§12) on worker
-// threads with progress replies. Every request is checked and caught on its own: a bad one gets an error reply
-// naming the field, and the service answers the next. Needs no run: started by hand or by `landsim optimize`.
+// ship_guidance (SPEC §14) at once on this loop, glideslope_capture (§11), identify_criterion (§12) and
+// desired_trajectory (§13, of the --scenario's vehicles) on worker threads with progress replies. Every request is
+// checked and caught on its own: a bad one gets an error reply naming the field, and the service answers the next.
+// Needs no run: started by hand, by `landsim optimize`, or by a run with its scenario.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
 
 #include "landsim/dds/endpoints.hpp"
 #include "landsim/sim/aircraft_file.hpp"
+#include "landsim/sim/scenario.hpp"
 #include "named_parameters.hpp"
 #include "problems.hpp"
 #include "work_queue.hpp"
@@ -25,6 +28,7 @@ struct Options {
   std::string aircraft = LANDSIM_DEFAULT_AIRCRAFT;
   std::string configuration = "approach_flaps20";
   int workers = 2;
+  std::string scenario;  // the run's, for desired_trajectory; none: that kind is refused
 };
 
 Options parse_options(int argc, char** argv) {
@@ -36,8 +40,8 @@ Options parse_options(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--configuration", o.configuration, "the aircraft's configuration");
   app.add_option("--workers", o.workers, "threads for the long requests")->check(CLI::Range(1, 64));
-  std::string scenario;  // accepted (and unused) so a run may start trajopt like its other services
-  app.add_option("--scenario", scenario, "ignored: trajopt needs no run");
+  app.add_option("--scenario", o.scenario, "the run's scenario: its vehicles' desired_trajectory (optional)")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -53,7 +57,10 @@ struct Cancelled {};
 int main(int argc, char** argv) try {
   const Options options = parse_options(argc, argv);
   const airframe::Aircraft aircraft = sim::load_aircraft(options.aircraft);
-  const Models models{&aircraft, &aircraft.configuration(options.configuration)};
+  // Loaded whole before serving, so a bad file stops the service with its file, line and field (DESIGN).
+  const std::optional<sim::Scenario> scenario =
+      options.scenario.empty() ? std::nullopt : std::optional(sim::load_scenario(options.scenario));
+  const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};
   landsim::dds::install_signal_handlers();
   landsim::dds::Participant participant(options.domain, options.name);
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
@@ -85,8 +92,8 @@ int main(int argc, char** argv) try {
   };
 
   WorkQueue workers(options.workers);
-  spdlog::info("{}: serving optimization requests on domain {} ({} workers, aircraft {})", options.name,
-               options.domain, options.workers, aircraft.name);
+  spdlog::info("{}: serving optimization requests on domain {} ({} workers, aircraft {}, scenario {})", options.name,
+               options.domain, options.workers, aircraft.name, scenario ? options.scenario : "none");
   std::deque<Request> batch;
   while (!landsim::dds::stop_requested()) {
     participant.wait_until([&] {
@@ -102,7 +109,9 @@ int main(int argc, char** argv) try {
         // the long ones are checked here (a bad one is refused at once) and solved on a worker
         if (q.kind() == "glideslope_capture") job = plan_glideslope_capture(q, models);
         else if (q.kind() == "identify_criterion") job = plan_identify_criterion(q, models);
-        else throw RequestError("kind: unknown '" + q.kind().to_string() + "' (ship_guidance | glideslope_capture | identify_criterion)");
+        else if (q.kind() == "desired_trajectory") job = plan_desired_trajectory(q, models);
+        else throw RequestError("kind: unknown '" + q.kind().to_string() +
+                                "' (ship_guidance | glideslope_capture | identify_criterion | desired_trajectory)");
         return reply_to(q, "progress", "accepted");
       });
       if (job) workers.push([&answer, &progress, q, job] { answer(q, [&] { return job(progress); }); });

@@ -53,10 +53,14 @@ double NamedParameters::optional(const std::string& name, double fallback, const
   return has(name) ? required(name, unit, range) : fallback;
 }
 
-int NamedParameters::integer(const std::string& name, int fallback, int low, int high) {
-  const double v = optional(name, fallback, "", {static_cast<double>(low), static_cast<double>(high)});
+int NamedParameters::integer(const std::string& name, int low, int high) {
+  const double v = required(name, "", {static_cast<double>(low), static_cast<double>(high)});
   if (v != std::floor(v)) throw RequestError("parameter '" + name + "': " + number(v) + " is not a whole number");
   return static_cast<int>(v);
+}
+
+int NamedParameters::integer(const std::string& name, int fallback, int low, int high) {
+  return has(name) ? integer(name, low, high) : fallback;
 }
 
 void NamedParameters::reject_unknown() const {

@@ -36,7 +36,8 @@ class NamedParameters {
   // Throws RequestError when missing, NaN, infinite (unless allowed) or out of range; `unit` goes into messages.
   double required(const std::string& name, const std::string& unit, const Range& range = {});
   double optional(const std::string& name, double fallback, const std::string& unit, const Range& range = {});
-  // A whole number within [low, high].
+  // A whole number within [low, high]: required, or `fallback` when not given.
+  int integer(const std::string& name, int low, int high);
   int integer(const std::string& name, int fallback, int low, int high);
   // Throws RequestError naming every parameter the problem did not ask for.
   void reject_unknown() const;

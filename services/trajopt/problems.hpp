@@ -2,22 +2,15 @@
 // What landsim-trajopt answers (docs/trajopt.md): one function per request kind, from the request's named
 // parameters to the libraries' problem and back to a reply. A bad request throws RequestError (named_parameters.hpp).
 #include <functional>
-#include <string>
-#include <utility>
-#include <vector>
 
 #include "landsim/airframe/aircraft.hpp"
-#include "optimization.h"
+#include "reply.hpp"
+
+namespace landsim::sim {
+struct Scenario;
+}
 
 namespace landsim::trajopt {
-
-using Request = landsim::msg::OptimizationRequest;
-using Reply = landsim::msg::OptimizationReply;
-
-// A reply to q: its id, requester and kind, the status ("ok", "error", "progress") and a message.
-Reply reply_to(const Request& q, const std::string& status, const std::string& message = "");
-// Named figures of the answer (result_names/result_values).
-void add_results(Reply& r, const std::vector<std::pair<std::string, double>>& results);
 
 // SPEC §14: the minimum-time bank program onto the ship's moving line — microseconds, answered at once.
 Reply answer_ship_guidance(const Request& q);
@@ -27,15 +20,20 @@ Reply answer_ship_guidance(const Request& q);
 using Progress = std::function<void(Reply&)>;
 using Job = std::function<Reply(const Progress& progress)>;
 
-// The aircraft the long problems fly (the service's --aircraft and --configuration).
+// The aircraft the long problems fly (the service's --aircraft and --configuration), and the run's scenario
+// (--scenario; none without it).
 struct Models {
   const airframe::Aircraft* aircraft = nullptr;
   const airframe::Configuration* configuration = nullptr;
+  const sim::Scenario* scenario = nullptr;
 };
 
 // SPEC §11: the glideslope capture by the gradient method (libs/optim minimize_capture) — seconds.
 Job plan_glideslope_capture(const Request& q, const Models& m);
 // SPEC §12: the pilot's criterion identified from a recorded capture (libs/optim identify_pilot_criterion).
 Job plan_identify_criterion(const Request& q, const Models& m);
+// SPEC §13: the anthropocentric desired trajectory of one of the scenario's vehicles (libs/sim desired_trajectory),
+// in the nominal air the requester gives — seconds (a runway capture: three §11 solutions).
+Job plan_desired_trajectory(const Request& q, const Models& m);
 
 }  // namespace landsim::trajopt

@@ -1,5 +1,5 @@
 // Filling a reply (idl/optimization.idl): the request's identity, status and named results.
-#include "problems.hpp"
+#include "reply.hpp"
 
 namespace landsim::trajopt {
 

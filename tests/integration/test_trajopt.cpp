@@ -1,15 +1,21 @@
 // landsim-trajopt over DDS (docs/trajopt.md): the reply to ship_guidance is the in-process program bit for bit
-// (SPEC §14); bad requests get errors naming the field and the service answers on; a short request is answered
-// while a long glideslope capture (SPEC §11) is in flight; `landsim optimize` prints the program.
+// (SPEC §14), and so is the desired trajectory of a run's anthropocentric vehicle (§13) on a runway and on the deck;
+// bad requests get errors naming the field and the service answers on; a short request is answered while a long
+// glideslope capture (SPEC §11) is in flight; `landsim optimize` prints the program.
 #include <signal.h>
 
 #include <cmath>
+#include <future>
 #include <limits>
 #include <numbers>
 
 #include "client.hpp"
+#include "desired_trajectory_client.hpp"
+#include "desired_trajectory_reply.hpp"
 #include "harness.hpp"
 #include "landsim/guidance/min_time_guidance.hpp"
+#include "landsim/sim/desired_trajectory.hpp"
+#include "optimizationPubSubTypes.h"
 
 namespace {
 
@@ -18,13 +24,15 @@ using harness::bin;
 using landsim::trajopt::make_request;
 using landsim::trajopt::Reply;
 
-// One trajopt per test process, on a domain of its own (the same flock protocol as `landsim run`).
+// One trajopt per test process, on a domain of its own (the same flock protocol as `landsim run`), with demo.yaml as
+// its run's scenario (vehicle 1 anthropocentric on the runway, vehicle 3 conventional).
 class Trajopt : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     domain_ = landsim::dds::reserve_domain();
     const std::string log = std::filesystem::temp_directory_path() / ("landsim-it-trajopt-" + std::to_string(getpid()) + ".log");
-    service_ = new harness::Process(harness::start({bin("landsim-trajopt"), "--domain", std::to_string(domain_)}, log));
+    service_ = new harness::Process(harness::start(
+        {bin("landsim-trajopt"), "--domain", std::to_string(domain_), "--scenario", harness::scenario("demo.yaml")}, log));
     client_ = new landsim::trajopt::OptimizationClient(domain_, "test-" + std::to_string(getpid()));
     ASSERT_TRUE(client_->connect(30s)) << service_->output();
   }
@@ -159,11 +167,189 @@ TEST_F(Trajopt, LandsimOptimizeFromTheShellPrintsTheProgram) {
   bad[4] = "z0=nan,psi0=0.5,airspeed=80,bank_limit=0.5236";
   EXPECT_EQ(harness::run(bad, &out, dir), 3) << out;
   EXPECT_NE(out.find("parameter 'z0'"), std::string::npos) << out;
+  // desired_trajectory from a trajopt started without a scenario: refused, naming --scenario; with one, the flare
+  // of ship_landing.yaml's deck landing (vehicle 2, in its nominal air over the deck).
+  EXPECT_EQ(harness::run({bin("landsim"), "optimize", "desired_trajectory", "--param", "vehicle=1"}, &out, dir), 3) << out;
+  EXPECT_NE(out.find("--scenario"), std::string::npos) << out;
+  const Eigen::Vector3d deck_air = landsim::sim::load_scenario(harness::scenario("ship_landing.yaml")).vehicle(2).nominal_wind;
+  char deck_params[160];
+  std::snprintf(deck_params, sizeof deck_params, "vehicle=2,nominal_wind_x=%.17g,nominal_wind_y=%.17g,nominal_wind_z=%.17g",
+                deck_air.x(), deck_air.y(), deck_air.z());
+  ASSERT_EQ(harness::run({bin("landsim"), "optimize", "desired_trajectory", "--scenario", harness::scenario("ship_landing.yaml"),
+                          "--param", deck_params},
+                         &out, dir),
+            0) << out;
+  EXPECT_NE(out.find("flare_height ="), std::string::npos) << out;
+  EXPECT_NE(out.find("capture = 0"), std::string::npos) << out;
   // --attach to a domain where nothing answers: exit 4.
   const int empty = landsim::dds::reserve_domain();
   auto nobody = ship;
   nobody.insert(nobody.end(), {"--domain", std::to_string(empty), "--attach", "--connect-timeout", "1"});
   EXPECT_EQ(harness::run(nobody, &out, dir), 4) << out;
+}
+
+// Every double of the flare law and the capture path exactly equal (the autoland flying one flies the other).
+void expect_same_trajectory(const landsim::control::DesiredTrajectory& got,
+                            const landsim::control::DesiredTrajectory& library) {
+  EXPECT_EQ(got.flare.height, library.flare.height);
+  EXPECT_EQ(got.flare.touchdown_sink_rate, library.flare.touchdown_sink_rate);
+  EXPECT_EQ(static_cast<int>(got.flare.thrust), static_cast<int>(library.flare.thrust));
+  ASSERT_EQ(got.capture.has_value(), library.capture.has_value());
+  if (library.capture) {
+    EXPECT_EQ(got.capture->x, library.capture->x);
+    EXPECT_EQ(got.capture->height, library.capture->height);
+    EXPECT_EQ(got.capture->slope, library.capture->slope);
+  }
+  EXPECT_TRUE(got == library);
+}
+
+std::vector<std::pair<std::string, double>> desired_trajectory_parameters(int vehicle, const Eigen::Vector3d& wind) {
+  return {{"vehicle", vehicle}, {"nominal_wind_x", wind.x()}, {"nominal_wind_y", wind.y()}, {"nominal_wind_z", wind.z()}};
+}
+
+TEST_F(Trajopt, DesiredTrajectoryOverDdsIsTheLibrarysBitForBit) {
+  // SPEC §13, demo.yaml's vehicle 1 on the runway: the pilot's flare and his §11 capture (three solutions, ≈ 5 s),
+  // solved by the service while the test solves it itself.
+  int iterations = 0;
+  auto remote = std::async(std::launch::async, [&] {
+    return client_->call(make_request("desired_trajectory", desired_trajectory_parameters(1, Eigen::Vector3d::Zero())),
+                         120s, [&](const Reply& p) { iterations += p.message().size() == 0; });
+  });
+  const landsim::sim::Scenario s = landsim::sim::load_scenario(harness::scenario("demo.yaml"));
+  const landsim::sim::DesiredTrajectory library = landsim::sim::desired_trajectory(s, s.vehicle(1));
+  const Reply r = remote.get();
+  ASSERT_EQ(r.status(), "ok") << r.message();
+  EXPECT_GE(iterations, 3);  // a progress reply per gradient iteration of the capture's solutions
+  ASSERT_TRUE(library.capture);
+  EXPECT_GT(library.capture->x.size(), 100u);
+  expect_same_trajectory(landsim::trajopt::desired_trajectory_of(r), library);
+}
+
+TEST_F(Trajopt, DesiredTrajectoryRefusesAVehicleItCannotSolve) {
+  struct Bad {
+    std::vector<std::pair<std::string, double>> parameters;
+    std::vector<std::string> says;
+  };
+  const std::vector<Bad> bad{
+      {{{"vehicle", 9}}, {"'vehicle'", "no vehicle 9", "demo.yaml", "1 'anthropocentric'"}},
+      {{{"vehicle", 3}}, {"'vehicle'", "vehicle 3 'conventional'", "anthropocentric"}},
+      {{{"vehicle", 1}, {"nominal_wind_x", 5}}, {"'nominal_wind_x'", "runway"}},
+      {{}, {"'vehicle'", "missing"}},
+      {{{"vehicle", 1.5}}, {"'vehicle'", "whole number"}},
+      {{{"vehicle", 1}, {"lead", 500}}, {"unknown parameter 'lead'"}},
+  };
+  for (const Bad& b : bad) {
+    const Reply r = client_->call(make_request("desired_trajectory", b.parameters), 10s);
+    EXPECT_EQ(r.status(), "error");
+    for (const auto& s : b.says) EXPECT_NE(r.message().to_string().find(s), std::string::npos) << r.message() << " / " << s;
+  }
+  // The requester's function throws with the vehicle and the service's reason …
+  landsim::dds::Participant participant(domain_, "test-autopilot");
+  try {
+    landsim::trajopt::request_desired_trajectory(participant, 3, Eigen::Vector3d::Zero(), 30s);
+    ADD_FAILURE() << "vehicle 3 is conventional";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("vehicle 3"), std::string::npos) << what;
+    EXPECT_NE(what.find("refused"), std::string::npos) << what;
+  }
+  // … and names the domain where no trajopt answers.
+  landsim::dds::Participant nobody(landsim::dds::reserve_domain(), "test-autopilot");
+  try {
+    landsim::trajopt::request_desired_trajectory(nobody, 1, Eigen::Vector3d::Zero(), 1500ms);
+    ADD_FAILURE() << "nothing answers";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no landsim-trajopt answers on domain " + std::to_string(nobody.domain())),
+              std::string::npos) << e.what();
+  }
+}
+
+// On the deck (docs/ship-landing.md) the flare is solved in the nominal air the requester gives — in a run the
+// autopilot's, from the ship's topic — and there is no capture.
+TEST(TrajoptOfARun, DesiredTrajectoryOnTheDeckIsTheLibrarysInTheRequestersAir) {
+  const int domain = landsim::dds::reserve_domain();
+  harness::Process service = harness::start({bin("landsim-trajopt"), "--domain", std::to_string(domain), "--scenario",
+                                             harness::scenario("ship_landing.yaml")},
+                                            harness::temp_dir() + "/trajopt.log");
+  const landsim::sim::Scenario s = landsim::sim::load_scenario(harness::scenario("ship_landing.yaml"));
+  landsim::sim::Vehicle v = s.vehicle(2);
+  ASSERT_TRUE(v.anthropocentric && v.lands_on_deck()) << v.name;
+  landsim::dds::Participant participant(domain, "test-autopilot");
+  const auto scenario_air = landsim::trajopt::request_desired_trajectory(participant, 2, v.nominal_wind, 60s);
+  EXPECT_FALSE(scenario_air.capture);
+  expect_same_trajectory(scenario_air, landsim::sim::desired_trajectory(s, v));
+  // Another ship (2 m/s faster): the requester's air is the one solved in.
+  v.nominal_wind.x() -= 2.0;
+  const auto other_air = landsim::trajopt::request_desired_trajectory(participant, 2, v.nominal_wind, 60s);
+  expect_same_trajectory(other_air, landsim::sim::desired_trajectory(s, v));  // (another flare: test_desired_trajectory)
+  // Over the deck the air must be given.
+  landsim::trajopt::OptimizationClient raw(participant, "test-raw");
+  ASSERT_TRUE(raw.connect(10s));
+  const Reply r = raw.call(make_request("desired_trajectory", {{"vehicle", 2}, {"nominal_wind_x", 1}}), 10s);
+  EXPECT_EQ(r.status(), "error");
+  EXPECT_NE(r.message().to_string().find("'nominal_wind_y' (m/s): missing"), std::string::npos) << r.message();
+  kill(service.pid, SIGTERM);
+  EXPECT_EQ(service.wait_for(5.0), 0) << service.output();
+}
+
+// The reply's layout through CDR as DDS carries it: every double of every field back exactly; a malformed reply
+// (another program's trajopt) is refused naming the field.
+TEST(DesiredTrajectoryReply, EveryFieldRoundTripsThroughCdrExactly) {
+  landsim::msg::OptimizationReplyPubSubType type;
+  const auto through_cdr = [&](Reply r) {
+    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&r)());
+    EXPECT_TRUE(type.serialize(&r, &payload));
+    Reply back;
+    EXPECT_TRUE(type.deserialize(&payload, &back));
+    return back;
+  };
+  for (int thrust = 0; thrust < 4; ++thrust)
+    for (const bool capture : {false, true}) {
+      landsim::control::DesiredTrajectory d;
+      d.flare = {36.2 + 1.0 / 3.0, std::nextafter(0.6, 1.0), static_cast<landsim::control::FlareThrust>(thrust)};
+      if (capture)
+        d.capture = landsim::control::CapturePath{{-9256.5, -9256.5 + 1e-9, -7213.0 / 3.0},
+                                                  {415.0 / 7.0, std::numeric_limits<double>::denorm_min(), -0.0},
+                                                  {-0.0524, 1e-300, std::nextafter(0.0, -1.0)}};
+      Reply r;
+      r.request_id("round-trip");
+      landsim::trajopt::put_desired_trajectory(r, d);
+      const landsim::control::DesiredTrajectory back = landsim::trajopt::desired_trajectory_of(through_cdr(r));
+      EXPECT_TRUE(back == d) << thrust << capture;
+      if (capture) EXPECT_TRUE(std::signbit(back.capture->height[2]));  // −0 stays −0
+    }
+}
+
+TEST(DesiredTrajectoryReply, AMalformedReplyIsRefusedNamingTheField) {
+  landsim::control::DesiredTrajectory d;
+  d.capture = landsim::control::CapturePath{{0, 1}, {10, 9}, {-1, -1}};
+  Reply good;
+  good.request_id("dt-7");
+  landsim::trajopt::put_desired_trajectory(good, d);
+  const auto with_result = [&](const std::string& name, double v) {
+    Reply r = good;
+    for (std::size_t i = 0; i < r.result_names().size(); ++i)
+      if (r.result_names()[i].to_string() == name) r.result_values()[i] = v;
+    return r;
+  };
+  Reply no_height = good, short_path = good, unequal = good;
+  no_height.result_names()[0] = "height";
+  short_path.x().resize(1), short_path.y().resize(1), short_path.controls().resize(1);
+  unequal.controls().pop_back();
+  const std::vector<std::pair<Reply, std::string>> bad{{no_height, "no result 'flare_height'"},
+                                                       {with_result("flare_thrust", 5), "flare_thrust"},
+                                                       {with_result("capture", 0.5), "capture"},
+                                                       {short_path, "1, 1, 1 samples"},
+                                                       {unequal, "2, 2, 1 samples"}};
+  for (const auto& [r, says] : bad) {
+    try {
+      landsim::trajopt::desired_trajectory_of(r);
+      ADD_FAILURE() << says;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("'dt-7'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

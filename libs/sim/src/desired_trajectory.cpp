@@ -27,7 +27,7 @@ PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v) {
   return f;
 }
 
-PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead) {
+PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead, const CaptureProgress& progress) {
   if (!v.autoland) throw std::invalid_argument(v.name + ": the pilot's glideslope capture needs the vehicle's 'autoland'");
   const control::AutolandSettings& a = *v.autoland;
   const auto& aircraft = s.aircraft;
@@ -49,6 +49,7 @@ PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead
   optim::GradientOptions o;
   o.metric_update = optim::Metric::kQuasiNewton;
   o.max_iterations = 300;
+  o.on_iteration = progress;
   c.solution = optim::minimize_capture(c.problem, c.problem.grid.constant(c.problem.criterion.trim), o);
   if (c.solution.status != optim::GradientStatus::kConverged)
     throw std::runtime_error(v.name + ": the pilot's glideslope capture (SPEC §11) did not converge in " +
@@ -64,22 +65,32 @@ PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead
   return c;
 }
 
-PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v) {
+PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v, const CaptureProgress& progress) {
   // The path's shape hardly depends on where it starts (the terminal cost is light, docs/pilot-landing.md), so the
   // offset at tf falls almost linearly with the lead (by ≈ tan θгл): a secant iteration on it.
-  PilotCapture before = pilot_capture_from(s, v, 500.0);
-  PilotCapture c = pilot_capture_from(s, v, 1000.0);
+  PilotCapture before = pilot_capture_from(s, v, 500.0, progress);
+  PilotCapture c = pilot_capture_from(s, v, 1000.0, progress);
   int solves = 2;
   while (std::abs(c.end_offset) > 0.1) {
     if (solves == 8 || c.end_offset == before.end_offset)
       throw std::runtime_error(v.name + ": no capture start found from which the pilot's capture ends on the glideslope");
     const double lead = c.lead - c.end_offset * (c.lead - before.lead) / (c.end_offset - before.end_offset);
     before = std::move(c);
-    c = pilot_capture_from(s, v, lead);
+    c = pilot_capture_from(s, v, lead, progress);
     ++solves;
   }
   c.solves = solves;
   return c;
+}
+
+DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const CaptureProgress& progress) {
+  if (!v.anthropocentric)
+    throw std::invalid_argument(v.name + ": its autoland flies no desired trajectory of the pilot's (not "
+                                "'desired_trajectory: anthropocentric', SPEC §13)");
+  DesiredTrajectory d;
+  d.flare = anthropocentric_flare(s, v).law;
+  if (!v.lands_on_deck()) d.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v, progress).path;
+  return d;
 }
 
 }  // namespace landsim::sim

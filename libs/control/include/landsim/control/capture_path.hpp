@@ -21,6 +21,7 @@ struct CapturePath {
   Point at(double xg) const;
   double start() const { return x.front(); }  // Xg where the capture begins
   double end() const { return x.back(); }     // Xg where it has joined the glideslope
+  bool operator==(const CapturePath&) const = default;  // every sample equal (the path received equals the one solved)
 };
 
 }  // namespace landsim::control

@@ -26,6 +26,7 @@ struct FlareLaw {
   double height = 15.0;             // m of main-gear height where the flare starts
   double touchdown_sink_rate = 0.6;  // m/s the profile reaches the ground with
   FlareThrust thrust = FlareThrust::kR2;
+  bool operator==(const FlareLaw&) const = default;
 };
 
 // The throttle of the flare law: flare_start_throttle at the flare height, idle 0.

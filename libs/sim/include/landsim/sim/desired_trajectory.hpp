@@ -4,11 +4,18 @@
 // with his thrust law, in the exponential shape of [A] (an exponential from H_flare) matched to the touchdown sink
 // rate of his own flare; and his glideslope capture, the §11 optimal capture with the identified criterion (§12),
 // flown by the autoland as a path (docs/pilot-landing.md, "The pilot's glideslope capture").
+#include <functional>
+
 #include "landsim/control/capture_path.hpp"
+#include "landsim/control/desired_trajectory.hpp"
 #include "landsim/optim/gradient_method.hpp"
 #include "landsim/sim/scenario.hpp"
 
 namespace landsim::sim {
+
+// Called after each gradient iteration of a §11 solution (its iteration, J, |Ψ|); whatever it throws ends the solve and
+// leaves the caller (landsim-trajopt's progress replies and cancellation).
+using CaptureProgress = std::function<void(const optim::GradientIteration&)>;
 
 struct PilotFlare {
   control::FlareLaw law;       // the autoland's flare: H_opt, his thrust law, his touchdown sink rate
@@ -35,11 +42,21 @@ struct PilotCapture {
 // criterion the §12 inverse problem identifies from the synthetic pilot: the seed's weights with k3 → |k3|
 // (CriterionWeights::seed_with_load_penalty, docs/optimization.md). tf = 30 s, N = 10, quasi-Newton metric.
 // Throws std::invalid_argument without an autoland, std::runtime_error if the gradient method does not converge.
-PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead);
+PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead, const CaptureProgress& progress = {});
 
 // The pilot's capture that ends on the glideslope: the lead where his §11 solution's height at tf is the
 // glideslope's (|offset| ≤ 0.1 m, secant iteration from 500 m and 1000 m; docs/pilot-landing.md). Throws what
 // pilot_capture_from throws, and std::runtime_error if no such lead is found in 8 solutions.
-PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v);
+PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v, const CaptureProgress& progress = {});
+
+using control::DesiredTrajectory;
+
+// What an anthropocentric vehicle's autoland flies, solved once per run (issue 11; docs/trajopt.md): the pilot's flare
+// (anthropocentric_flare's law) and, on a runway, his capture — the vehicle's pilot_capture when given, else
+// anthropocentric_capture's path; on the deck none (the capture from the beam). The vehicle's nominal_wind is the air
+// of the nominal landing (deck_landing.hpp): landsim-trajopt replaces it by the one the requester measured.
+// Throws std::invalid_argument when the vehicle is not `desired_trajectory: anthropocentric`, and what
+// anthropocentric_flare and anthropocentric_capture throw.
+DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const CaptureProgress& progress = {});
 
 }  // namespace landsim::sim

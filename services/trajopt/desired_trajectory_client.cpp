@@ -1,0 +1,43 @@
+#include "desired_trajectory_client.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <string>
+
+#include "client.hpp"
+#include "desired_trajectory_reply.hpp"
+
+namespace landsim::trajopt {
+
+DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
+                                             const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout) {
+  // A requester name of its own per call: request ids stay unique among the processes and calls of a run.
+  static std::atomic<int> calls{0};
+  const std::string requester =
+      participant.name().substr(0, 24) + "-" + std::to_string(getpid()) + "-" + std::to_string(calls++);
+  const std::string what = "desired trajectory of vehicle " + std::to_string(vehicle);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  OptimizationClient client(participant, requester);
+  if (!client.connect(timeout))
+    throw std::runtime_error(what + ": no landsim-trajopt answers on domain " + std::to_string(participant.domain()) +
+                             " within " + std::to_string(timeout.count()) + " ms");
+  const auto left = std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                               deadline - std::chrono::steady_clock::now()));
+  Reply r;
+  try {
+    r = client.call(make_request("desired_trajectory", {{"vehicle", vehicle},
+                                                        {"nominal_wind_x", nominal_wind.x()},
+                                                        {"nominal_wind_y", nominal_wind.y()},
+                                                        {"nominal_wind_z", nominal_wind.z()}}),
+                    left);
+  } catch (const std::runtime_error& e) {  // no reply in time, or a signal
+    throw std::runtime_error(what + ": " + e.what());
+  }
+  if (r.status() != "ok") throw std::runtime_error(what + ": landsim-trajopt refused: " + r.message().to_string());
+  return desired_trajectory_of(r);
+}
+
+}  // namespace landsim::trajopt

@@ -1,0 +1,25 @@
+#pragma once
+// A run's service asks landsim-trajopt for a vehicle's desired trajectory (SPEC §13; issue 11: solved once per run,
+// by trajopt, before the first step is granted), on the service's own participant (docs/trajopt.md,
+// "desired_trajectory"). The answer is sim::desired_trajectory's for that vehicle in that nominal air, bit for bit.
+#include <Eigen/Core>
+
+#include <chrono>
+
+#include "landsim/control/desired_trajectory.hpp"
+#include "landsim/dds/participant.hpp"
+
+namespace landsim::trajopt {
+
+using control::DesiredTrajectory;
+
+// Pings until a trajopt answers on the participant's domain, sends desired_trajectory {vehicle, nominal_wind_x/y/z}
+// and returns the reply's flare law and capture path (none on the deck). `nominal_wind` is the air of the vehicle's
+// nominal landing in its landing's axes, m/s: zero on a runway; over the deck the still air as it moves over it.
+// `timeout` bounds the whole call (a runway capture takes ≈ 5 s of the service's CPU). Throws std::runtime_error
+// naming the vehicle and the cause: no trajopt answering, no reply in time (or a signal), the service's error
+// message, a malformed reply.
+DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
+                                             const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout);
+
+}  // namespace landsim::trajopt
