@@ -13,7 +13,8 @@ target_include_directories(landsim_service_common INTERFACE ${CMAKE_CURRENT_SOUR
 landsim_service(atmosphere landsim_scenario)
 landsim_service(ship landsim_scenario)
 landsim_service(plant landsim_simulation)
-landsim_service(autopilot landsim_studies)
+landsim_service(autopilot landsim_simulation)
+target_link_libraries(landsim-autopilot PRIVATE landsim_trajopt_client)  # the desired trajectory from trajopt
 landsim_service(pilot landsim_simulation)
 landsim_service(recorder landsim_simulation)
 add_subdirectory(trajopt)

@@ -1,26 +1,35 @@
 // landsim-autopilot (DESIGN data flow step 3): every vehicle's automatic controls — open loop, holds, the autoland of
 // SPEC §5–§7, the ship approach of §14, the deck landing — engaged while the plant's arbitration says so; the
-// autoland's mode on each Controls (a takeover's trigger) and its changes as events.
+// autoland's mode on each Controls (a takeover's trigger) and its changes as events. An anthropocentric autoland's
+// desired trajectory (SPEC §13) is landsim-trajopt's answer, asked once: on a runway before the run, over a deck at
+// step 0, in the air over the deck that the ship's state gives.
 #include <memory>
 
 #include "control_service.hpp"
+#include "desired_trajectory_client.hpp"
 #include "landsim/sim/automatic_controls.hpp"
-#include "landsim/sim/desired_trajectory.hpp"
 
 using namespace landsim;
+
+namespace {
+
+constexpr std::chrono::seconds kTrajoptTimeout{180};  // a runway capture is ≈ 5 s of trajopt's CPU, more under load
+
+}  // namespace
 
 int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kAutopilot;
   role.serves = [](const sim::Vehicle&) { return true; };
   role.source = [](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service& service) {
-    // SPEC §13's desired trajectory: on a runway solved here, before the run; over a deck at step 0, in the air
-    // the ship's state gives.
-    std::optional<sim::DesiredTrajectory> solved;
-    if (v.anthropocentric && !v.lands_on_deck()) solved = sim::solve_desired_trajectory(s, v);
-    auto automatic = std::make_shared<sim::AutomaticControls>(s, v, [&s, solved](const sim::Vehicle& flown) {
-      return solved ? *solved : sim::solve_desired_trajectory(s, flown);
-    });
+    const auto ask = [&service](const sim::Vehicle& flown) {
+      spdlog::info("landsim-autopilot: asking landsim-trajopt for {}'s desired trajectory", flown.name);
+      return trajopt::request_desired_trajectory(service.participant(), flown.id, flown.nominal_wind, kTrajoptTimeout);
+    };
+    std::optional<control::DesiredTrajectory> solved;
+    if (v.anthropocentric && !v.lands_on_deck()) solved = ask(v);
+    auto automatic = std::make_shared<sim::AutomaticControls>(
+        s, v, [ask, solved](const sim::Vehicle& flown) { return solved ? *solved : ask(flown); });
     const auto id = static_cast<unsigned>(v.id);
     return [automatic, &service, id](const sim::ControlInputs& in) {
       services::SourceStep out{automatic->step(in), ""};

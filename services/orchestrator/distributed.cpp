@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -62,6 +63,11 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
       if (name == "recorder") args.insert(args.end(), {"--out", o.out});
       children.spawn(name, service_path(name), args, o.out + "/" + name + ".log");
     }
+    // The desired trajectories of anthropocentric vehicles (SPEC §13): the autopilot asks trajopt, and is ready
+    // only once it has a runway vehicle's answer, so trajopt is not waited for itself.
+    if (std::any_of(s.vehicles.begin(), s.vehicles.end(), [](const auto& v) { return v.anthropocentric; }))
+      children.spawn("trajopt", service_path("trajopt"), {"--domain", std::to_string(domain), "--scenario", scenario},
+                     o.out + "/trajopt.log");
   }
 
   const auto start = Clock::now();

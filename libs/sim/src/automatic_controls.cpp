@@ -57,7 +57,7 @@ AutolandPlan autoland_plan(const Scenario& s, const Vehicle& v, const StartOfFli
   p.ny_trim = airframe::evaluate<double>(f.x0, f.u0, f.air, s.aircraft, s.config(v), s.model).normal_load_factor;
   if (v.anthropocentric) {
     if (!desired) throw std::invalid_argument(v.name + ": an anthropocentric autoland needs its desired trajectory solved");
-    const DesiredTrajectory d = desired(v);
+    const control::DesiredTrajectory d = desired(v);
     p.settings.flare = d.flare;
     if (!v.lands_on_deck()) p.settings.capture = d.capture;
   }

@@ -9,19 +9,15 @@
 #include <optional>
 #include <vector>
 
-#include "landsim/control/capture_path.hpp"
+#include "landsim/control/desired_trajectory.hpp"
 #include "landsim/sim/control_inputs.hpp"
 
 namespace landsim::sim {
 
-// The desired trajectory of an anthropocentric autoland (SPEC §13): the pilot's flare and, on a runway, his §11
-// capture — solved once per run (by landsim-trajopt in a distributed run, by the library in process).
-struct DesiredTrajectory {
-  control::FlareLaw flare;
-  std::optional<control::CapturePath> capture;
-};
-// The library's is sim::solve_desired_trajectory (desired_trajectory.hpp); a distributed run's autopilot asks trajopt.
-using DesiredTrajectorySolver = std::function<DesiredTrajectory(const Vehicle& as_flown)>;
+// The desired trajectory of an anthropocentric autoland (SPEC §13, control::DesiredTrajectory), solved once per run:
+// in process by the library (desired_trajectory.hpp's desired_trajectory_solver), in a distributed run by
+// landsim-trajopt on the autopilot's request.
+using DesiredTrajectorySolver = std::function<control::DesiredTrajectory(const Vehicle& as_flown)>;
 
 class AutomaticMode;
 
