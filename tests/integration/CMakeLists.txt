@@ -15,7 +15,7 @@ landsim_integration_test(test_interop test_interop.cpp)
 # docs/topic-contract.md: a service of the run replaced by one started by hand.
 landsim_integration_test(test_swap test_swap.cpp)
 target_link_libraries(test_swap PRIVATE landsim_dds)
-add_dependencies(test_swap landsim-pilot)
+add_dependencies(test_swap landsim-pilot landsim-cyclone-autopilot)  # the autopilot replaced by tests/interop's
 add_dependencies(test_interop landsim-cyclone-consumer)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)

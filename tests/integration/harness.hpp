@@ -19,6 +19,8 @@ inline std::string bin(const std::string& name) { return std::string(LANDSIM_BIN
 inline std::string scenario(const std::string& name) {
   return std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/" + name;
 }
+// CYCLONEDDS_URI for a Cyclone DDS program of tests/interop: loopback only, like every participant of a run.
+inline std::string cyclone_uri() { return "file://" + std::string(LANDSIM_SOURCE_DIR) + "/deploy/dds/cyclone-loopback.xml"; }
 
 // A fresh folder for this test.
 inline std::string temp_dir(const std::string& tag = "") {

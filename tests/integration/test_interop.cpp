@@ -23,8 +23,6 @@ std::string short_default(const std::string& dir, double seconds) {
 // A domain for this test alone (the orchestrator's own picks start at 10).
 int test_domain() { return 231 - static_cast<int>(getpid() % 8); }
 
-std::string cyclone_uri() { return "file://" + std::string(LANDSIM_SOURCE_DIR) + "/deploy/dds/cyclone-loopback.xml"; }
-
 TEST(Interop, ACycloneDdsConsumerReadsWhatTheRecorderWrote) {
   const std::string dir = temp_dir();
   const std::string file = short_default(dir, 10);

@@ -1,7 +1,11 @@
 // Every service lives on its topics (issue 11, docs/topic-contract.md): a service of the run replaced by one started
 // by hand from another scenario file, and the flight follows that service — every vehicle's history equals, bit for
-// bit, the in-process run of the scenario the replacement was started with.
+// bit, the in-process run of the scenario the replacement was started with. And the autopilot replaced by a program
+// of someone else's: the Cyclone DDS autopilot of tests/interop (docs/runtime.md, "Replacing a service").
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numbers>
 
 #include "harness.hpp"
 #include "landsim/dds/participant.hpp"
@@ -76,6 +80,61 @@ TEST(Swap, TheAtmosphereStartedByHandIsTheAirTheAircraftFly) {
   for (int v = 1; v <= 4; ++v) {
     const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
     EXPECT_FALSE(read_file(dir + "/own-air" + name) == read_file(dir + "/distributed" + name)) << name;
+  }
+}
+
+// The index of column `name` in a CSV header line.
+std::size_t column(const std::string& header, const std::string& name) {
+  const auto f = fields(header);
+  return static_cast<std::size_t>(std::find(f.begin(), f.end(), name) - f.begin());
+}
+
+// Issue 11, "Autopilot swapped": the Cyclone program (C, idlc types) in landsim-autopilot's place answers each state
+// with the trim controls plus 1 deg of elevator from 5 s; deploy/scenarios/elevator_step.yaml scripts that step open
+// loop in process.
+TEST(Swap, ACycloneAutopilotFliesTheInProcessOpenLoopHistoryBitForBit) {
+  const std::string dir = temp_dir(), run_dir = dir + "/distributed";
+  const std::string file = scenario("elevator_step.yaml");
+  const std::string domain = std::to_string(landsim::dds::reserve_domain());  // held by this test process
+  setenv("CYCLONEDDS_URI", cyclone_uri().c_str(), 1);
+  std::filesystem::create_directories(run_dir);  // the recorder writes into it
+  // `landsim run --attach` with every role started by hand: each stops on the run's stop grant (and a Process still
+  // running when the test ends, passed or failed, is killed).
+  const auto service = [&](const std::string& name, const std::vector<std::string>& more) {
+    std::vector<std::string> argv{bin("landsim-" + name), "--domain", domain, "--scenario", file, "--name", name};
+    argv.insert(argv.end(), more.begin(), more.end());
+    return start(argv, dir + "/" + name + ".log");
+  };
+  Process plant = service("plant", {}), atmosphere = service("atmosphere", {});
+  Process recorder = service("recorder", {"--out", run_dir});
+  Process autopilot = start({bin("landsim-cyclone-autopilot"), domain}, dir + "/cyclone-autopilot.log");
+  std::string out;
+  ASSERT_EQ(run({bin("landsim"), "run", file, "--out", run_dir, "--attach", "--domain", domain, "--quiet"}, &out, dir), 0)
+      << out << "\ncyclone autopilot: " << autopilot.output();
+  for (Process* p : {&plant, &atmosphere, &recorder, &autopilot}) EXPECT_EQ(p->wait_for(10), 0) << p->output();
+  EXPECT_NE(autopilot.output().find("stop granted"), std::string::npos) << autopilot.output();
+
+  ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &out, dir), 0) << out;
+  EXPECT_TRUE(read_file(run_dir + "/vehicle_1.csv") == read_file(dir + "/in-process/vehicle_1.csv"))
+      << "the Cyclone autopilot's history and the in-process open-loop run differ";
+
+  // Every control on the topic is the Cyclone program's (no landsim-autopilot ran), and the step is in the history:
+  // δB is the trim's before 5 s and 1 deg more from 5 s on.
+  for (const auto& l : lines(run_dir + "/controls.csv"))
+    if (l.rfind("vehicle,", 0) != 0) {
+      ASSERT_EQ(fields(l)[7], "autopilot") << l;
+    }
+  const auto rows = lines(run_dir + "/vehicle_1.csv");
+  ASSERT_EQ(rows.size(), 1502u);  // header, steps 0…1500
+  const std::size_t t = column(rows[0], "t"), dB = column(rows[0], "dB");
+  const std::string trim = fields(rows[1])[dB];
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = fields(rows[i]);
+    if (std::stod(f[t]) < 5.0) {
+      ASSERT_EQ(f[dB], trim) << rows[i];
+    } else {
+      ASSERT_NEAR(std::stod(f[dB]) - std::stod(trim), std::numbers::pi / 180.0, 1e-15) << rows[i];
+    }
   }
 }
 
