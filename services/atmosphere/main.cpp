@@ -12,8 +12,7 @@ int main(int argc, char** argv) try {
   landsim::dds::Service service(options);
   landsim::dds::Reader<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::Writer<landsim::msg::AirData> air(service.participant());
-  // Ready when both ends of each pair have matched: a reader that matches late misses what came before (volatile).
-  service.announce_ready([&] { return air.matched() >= 3 && states.matched() >= 1; });  // autopilot, plant, recorder; plant
+  service.announce_ready(services::run_topology(scenario));
 
   std::deque<landsim::msg::VehicleState> batch;
   while (service.wait([&] { return !states.pending().empty(); }) || !batch.empty()) {

@@ -41,8 +41,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   std::map<unsigned, Channel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
     if (role.serves(*v)) channels[static_cast<unsigned>(v->id)].source = std::make_unique<sim::ControlSource>(scenario, *v);
-  // plant, recorder; and the plant and atmosphere writing to us (both ends of each pair matched)
-  service.announce_ready([&] { return controls.matched() >= 2 && states.matched() >= 1 && air.matched() >= 1; });
+  service.announce_ready(run_topology(scenario));
 
   const auto sort_in = [&] {
     for (auto& s : states.pending())

@@ -1,6 +1,6 @@
 #pragma once
-// Service start-up shared by the processes: the scenario (already validated by `landsim`), the vehicles this
-// process serves, and the conversion of topic samples to the libraries' types.
+// Service start-up shared by the processes: the scenario (already validated by `landsim`) and its run's topology,
+// the vehicles this process serves, and the conversion of topic samples to the libraries' types.
 #include <sstream>
 #include <vector>
 
@@ -8,6 +8,7 @@
 #include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/vehicle_step.hpp"
+#include "run_topology.hpp"
 #include "vehicle.h"
 #include "world.h"
 

@@ -58,10 +58,7 @@ int main(int argc, char** argv) try {
     r.x = v->initial_state;
     runs.emplace(static_cast<unsigned>(v->id), std::move(r));
   }
-  // atmosphere, autopilot, recorder, orchestrator read states; orchestrator and recorder read the ends.
-  service.announce_ready([&] {
-    return states.matched() >= 4 && ends.matched() >= 2 && air.matched() >= 1 && controls.matched() >= 1;
-  });
+  service.announce_ready(services::run_topology(s));
 
   const long last_step = std::lround(s.end_time / s.frame);
   const auto end = [&](VehicleRun& r, long step, double t, sim::EndReason reason, const std::string& message) {

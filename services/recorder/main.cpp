@@ -89,12 +89,7 @@ int main(int argc, char** argv) try {
     r.frames = std::make_unique<sim::CsvWriter>(dir + "vehicle_" + std::to_string(v.id) + ".csv", false);
     vehicles.emplace(static_cast<unsigned>(v.id), std::move(r));
   }
-  // The orchestrator reads the summary; and every writer we record has matched our reader (a reader that
-  // matches late misses the samples written before: the topics are volatile).
-  service.announce_ready([&] {
-    return summary.matched() >= 1 && states.matched() >= 1 && air.matched() >= 1 && controls.matched() >= 1 &&
-           ends.matched() >= 1 && (!s.ship || ship.matched() >= 1);
-  });
+  service.announce_ready(services::run_topology(s));
 
   long ship_last = -1;
   const auto gap = [&](VehicleRecord& r, const std::string& topic, long step) {

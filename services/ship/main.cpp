@@ -14,7 +14,7 @@ int main(int argc, char** argv) try {
   if (!scenario.ship) throw std::runtime_error("the scenario has no ship");
   landsim::dds::Service service(options);
   landsim::dds::Writer<landsim::msg::ShipState> writer(service.participant());
-  service.announce_ready([&] { return writer.matched() >= 1; });  // recorder
+  service.announce_ready(services::run_topology(scenario));
 
   const long last = std::lround(scenario.end_time / scenario.frame);
   for (long k = 0; k <= last; ++k) {

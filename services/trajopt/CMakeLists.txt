@@ -6,7 +6,7 @@ target_link_libraries(landsim_trajopt_client PUBLIC landsim_dds)
 
 add_executable(landsim-trajopt main.cpp named_parameters.cpp reply.cpp ship_guidance.cpp glideslope_capture.cpp
                                identify_criterion.cpp)
-target_link_libraries(landsim-trajopt PRIVATE landsim_dds landsim_sim landsim_guidance landsim_optim CLI11::CLI11
-                                              spdlog::spdlog Threads::Threads)
+target_link_libraries(landsim-trajopt PRIVATE landsim_service_common landsim_guidance landsim_optim CLI11::CLI11
+                                              Threads::Threads)
 target_compile_definitions(landsim-trajopt PRIVATE
   LANDSIM_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/deploy/aircraft/b747-100.yaml")

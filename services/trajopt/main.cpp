@@ -2,16 +2,19 @@
 // process serves all vehicles). Reads landsim/optimization_request, answers on landsim/optimization_reply:
 // ship_guidance (SPEC §14) at once on this loop, glideslope_capture (§11) and identify_criterion (§12) on worker
 // threads with progress replies. Every request is checked and caught on its own: a bad one gets an error reply
-// naming the field, and the service answers the next. Needs no run: started by hand or by `landsim optimize`.
+// naming the field, and the service answers the next. Needs no run: started by hand or by `landsim optimize`;
+// with --scenario it is part of that run (`landsim run` starts it when a vehicle is anthropocentric) and announces
+// ready like every service.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 
-#include "landsim/dds/endpoints.hpp"
+#include "landsim/dds/service.hpp"
 #include "landsim/sim/aircraft_file.hpp"
 #include "named_parameters.hpp"
 #include "problems.hpp"
+#include "run_topology.hpp"
 #include "work_queue.hpp"
 
 using namespace landsim;
@@ -25,6 +28,7 @@ struct Options {
   std::string aircraft = LANDSIM_DEFAULT_AIRCRAFT;
   std::string configuration = "approach_flaps20";
   int workers = 2;
+  std::string scenario;  // the run this process is part of (empty: none)
 };
 
 Options parse_options(int argc, char** argv) {
@@ -36,8 +40,8 @@ Options parse_options(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--configuration", o.configuration, "the aircraft's configuration");
   app.add_option("--workers", o.workers, "threads for the long requests")->check(CLI::Range(1, 64));
-  std::string scenario;  // accepted (and unused) so a run may start trajopt like its other services
-  app.add_option("--scenario", scenario, "ignored: trajopt needs no run");
+  app.add_option("--scenario", o.scenario, "the run's scenario: part of that run (announces ready)")
+      ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,10 +58,12 @@ int main(int argc, char** argv) try {
   const Options options = parse_options(argc, argv);
   const airframe::Aircraft aircraft = sim::load_aircraft(options.aircraft);
   const Models models{&aircraft, &aircraft.configuration(options.configuration)};
-  landsim::dds::install_signal_handlers();
-  landsim::dds::Participant participant(options.domain, options.name);
+  landsim::dds::Service service({.domain = options.domain, .scenario = options.scenario, .name = options.name,
+                                 .out = {}, .vehicles = {}, .role = landsim::dds::Role::trajopt});
+  landsim::dds::Participant& participant = service.participant();
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
   landsim::dds::Writer<landsim::msg::OptimizationReply> replies(participant);
+  if (!options.scenario.empty()) service.announce_ready(services::run_topology(sim::load_scenario(options.scenario)));
 
   const auto send = [&](Reply r, const std::chrono::steady_clock::time_point& start) {
     r.compute_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

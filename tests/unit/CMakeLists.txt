@@ -23,6 +23,9 @@ landsim_unit_test(test_control control/test_holds.cpp control/test_longitudinal_
                   control/test_vertical_guidance.cpp control/test_localizer_capture.cpp
                   control/test_ship_line_guidance.cpp)
 landsim_unit_test(test_stability stability/test_hurwitz.cpp stability/test_ise.cpp stability/test_step_response.cpp)
+# libs/dds: the service topology and readiness (no DDS traffic).
+landsim_unit_test(test_topology dds/test_topology.cpp)
+target_link_libraries(test_topology PRIVATE landsim_service_common)
 landsim_unit_test(test_nav nav/test_ils.cpp)
 target_link_libraries(test_nav PRIVATE landsim_nav)
 # A library tested alone (no landsim_sim), so that its test builds small; extra programs beside it write the CSV

@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -77,6 +78,12 @@ fdds::Topic* Participant::topic_for(const char* name, const std::function<fdds::
   if (!t) throw std::runtime_error(std::string("cannot create the DDS topic ") + name);
   topics_[name] = t;
   return t;
+}
+
+void Participant::attach(const Endpoint* e) { endpoints_.push_back(e); }
+
+void Participant::detach(const Endpoint* e) {
+  endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), e), endpoints_.end());
 }
 
 void Participant::notify() {

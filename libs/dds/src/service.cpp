@@ -4,12 +4,15 @@
 
 #include <iostream>
 
+#include "landsim/dds/readiness.hpp"
+
 namespace landsim::dds {
 
-ServiceOptions parse_service_options(int argc, char** argv, const std::string& default_name) {
+ServiceOptions parse_service_options(int argc, char** argv, const std::string& role) {
   ServiceOptions o;
-  o.name = default_name;
-  CLI::App app{"landsim service: " + default_name + " (started by `landsim run`, or by hand to attach)"};
+  o.name = role;
+  o.role = role_named(role).value();
+  CLI::App app{"landsim service: " + role + " (started by `landsim run`, or by hand: docs/topic-contract.md)"};
   app.add_option("--domain", o.domain, "the run's DDS domain id")->required()->check(CLI::Range(0, 232));
   app.add_option("--scenario", o.scenario, "the run's scenario file")->required()->check(CLI::ExistingFile);
   app.add_option("--name", o.name, "name in events and messages");
@@ -39,13 +42,17 @@ void Service::event(unsigned vehicle, long long step, double t, const std::strin
   events_.write(e);
 }
 
-void Service::announce_ready(const std::function<bool()>& matched, std::chrono::seconds timeout) {
-  // The orchestrator and the recorder read events: two readers at least.
-  const bool ok = participant_.wait_until([&] { return events_.matched() >= 2 && matched(); }, timeout);
-  if (stop_requested()) return;
-  if (!ok) throw std::runtime_error(options_.name + ": the run's other services were not discovered within " +
-                                    std::to_string(timeout.count()) + " s");
-  event(0, -1, 0.0, "ready", options_.name);
+void Service::announce_ready(const Topology& run) {
+  const Readiness readiness(participant_.endpoints(), options_.role, run);
+  const auto matched = [&] {
+    take_grants();
+    return stopping() || readiness.matched();
+  };
+  while (!participant_.wait_until(matched, std::chrono::seconds(10)) && !stopping())
+    std::cerr << options_.name << ": waiting for the run's other services on domain " << options_.domain << ": "
+              << readiness.waiting_for() << std::endl;
+  if (stopping()) return;
+  event(0, -1, 0.0, "ready", role_name(options_.role));
 }
 
 void Service::take_grants() {

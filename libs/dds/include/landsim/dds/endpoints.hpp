@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <stdexcept>
 #include <string>
@@ -20,7 +21,7 @@
 namespace landsim::dds {
 
 template <class T>
-class Writer : public eprosima::fastdds::dds::DataWriterListener {
+class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoint {
  public:
   explicit Writer(Participant& p) : p_(p) {
     eprosima::fastdds::dds::DataWriterQos qos = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
@@ -28,8 +29,12 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
       throw std::runtime_error(std::string("no data_writer profile '") + Topic<T>::profile + "' in " + profile_file());
     writer_ = p.publisher()->create_datawriter(p.template topic<T>(), qos, this);
     if (!writer_) throw std::runtime_error(std::string("cannot create a writer of ") + Topic<T>::name);
+    p_.attach(this);
   }
-  ~Writer() override { p_.publisher()->delete_datawriter(writer_); }
+  ~Writer() override {
+    p_.detach(this);
+    p_.publisher()->delete_datawriter(writer_);
+  }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -42,7 +47,14 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
     }
     throw std::runtime_error(std::string("write to ") + Topic<T>::name + " failed (no reader took the samples)");
   }
-  int matched() const { return matched_.load(); }
+  // Waits until every matched reader has acknowledged what was written (a stop grant before the process leaves).
+  bool acknowledged(std::chrono::milliseconds timeout) {
+    const eprosima::fastrtps::Duration_t wait(std::chrono::duration<double>(timeout).count());
+    return writer_->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK;
+  }
+  const char* topic() const override { return Topic<T>::name; }
+  Direction direction() const override { return Direction::write; }
+  int matched() const override { return matched_.load(); }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
@@ -57,7 +69,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener {
 };
 
 template <class T>
-class Reader : public eprosima::fastdds::dds::DataReaderListener {
+class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoint {
  public:
   explicit Reader(Participant& p) : p_(p) {
     eprosima::fastdds::dds::DataReaderQos qos = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
@@ -65,14 +77,20 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
       throw std::runtime_error(std::string("no data_reader profile '") + Topic<T>::profile + "' in " + profile_file());
     reader_ = p.subscriber()->create_datareader(p.template topic<T>(), qos, this);
     if (!reader_) throw std::runtime_error(std::string("cannot create a reader of ") + Topic<T>::name);
+    p_.attach(this);
   }
-  ~Reader() override { p_.subscriber()->delete_datareader(reader_); }
+  ~Reader() override {
+    p_.detach(this);
+    p_.subscriber()->delete_datareader(reader_);
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
   // The samples taken so far; only with the participant's lock held (inside Participant::wait_until).
   std::deque<T>& pending() { return pending_; }
-  int matched() const { return matched_.load(); }
+  const char* topic() const override { return Topic<T>::name; }
+  Direction direction() const override { return Direction::read; }
+  int matched() const override { return matched_.load(); }
   int lost() const { return lost_.load(); }
   // Writers whose liveliness lease ran out (a process that stopped without leaving).
   int not_alive() const { return not_alive_.load(); }

@@ -14,7 +14,9 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
+#include "landsim/dds/endpoint.hpp"
 #include "landsim/dds/topics.hpp"
 
 namespace landsim::dds {
@@ -54,6 +56,11 @@ class Participant {
   // The lock the endpoints' stores use (one per participant: the wait's predicate reads them).
   std::mutex& mutex() { return mutex_; }
 
+  // The writers and readers of this participant (each adds itself while it lives), for the readiness checks.
+  void attach(const Endpoint* e);
+  void detach(const Endpoint* e);
+  const std::vector<const Endpoint*>& endpoints() const { return endpoints_; }
+
  private:
   eprosima::fastdds::dds::Topic* topic_for(const char* name,
                                            const std::function<eprosima::fastdds::dds::TopicDataType*()>& make);
@@ -63,6 +70,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::vector<const Endpoint*> endpoints_;
   std::mutex mutex_;
   std::condition_variable cv_;
 };

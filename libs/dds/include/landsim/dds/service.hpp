@@ -1,14 +1,15 @@
 #pragma once
 // What every service of a run shares (DESIGN "Processes"): its command line (domain, scenario, name), the
 // participant, the orchestrator's step grants and stop, events, and the start-up handshake: a service
-// announces "ready" once its writers are matched with every reader the run's topology expects, and the
-// orchestrator grants the first step only when every service is ready.
+// announces "ready" once its endpoints have matched the peers the run's topology gives them (readiness.hpp),
+// and the orchestrator grants the first step only when every service is ready.
 #include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "landsim/dds/endpoints.hpp"
+#include "landsim/dds/topology.hpp"
 
 namespace landsim::dds {
 
@@ -18,11 +19,12 @@ struct ServiceOptions {
   std::string name;      // the process's name in events and messages
   std::string out;       // the run folder (for the services that write files)
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
+  Role role = Role::plant;  // what the process is in the run's topology
 };
 
 // --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2]; exits with a usage message on bad
-// arguments.
-ServiceOptions parse_service_options(int argc, char** argv, const std::string& default_name);
+// arguments. `role` is the service's role name (topology.hpp), and its default --name.
+ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
 class Service {
  public:
@@ -33,8 +35,10 @@ class Service {
 
   // Publishes an event (vehicle 0 = the run).
   void event(unsigned vehicle, long long step, double t, const std::string& kind, const std::string& text);
-  // Waits until matched() (checked under the lock), then publishes the "ready" event.
-  void announce_ready(const std::function<bool()>& matched, std::chrono::seconds timeout = std::chrono::seconds(30));
+  // Checks this process's endpoints against the run's topology (throws naming a mismatch), waits until they have
+  // matched their peers or the run stops, then publishes the "ready" event (text: the role). A service waits as
+  // long as it takes (one started by hand waits for the run); it says every 10 s what it is waiting for.
+  void announce_ready(const Topology& run);
 
   // Waits until ready() holds or the run stops (a stop grant or a signal); returns false when stopping.
   // ready() runs with the participant's lock held: it may move samples out of readers' pending queues.

@@ -1,0 +1,126 @@
+// The service topology (libs/dds topology.hpp, readiness.hpp): the roles of a scenario's run, who writes and who
+// reads each topic, and what a process waits for before it is ready.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "landsim/dds/readiness.hpp"
+#include "landsim/sim/scenario.hpp"
+#include "run_topology.hpp"
+
+namespace {
+
+using landsim::dds::Direction;
+using landsim::dds::Role;
+using landsim::dds::Topology;
+using Roles = std::vector<Role>;
+constexpr auto W = Direction::write;
+constexpr auto R = Direction::read;
+
+Topology topology_of(const std::string& name) {
+  return landsim::services::run_topology(
+      landsim::sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/" + name));
+}
+
+TEST(Topology, TheRolesOfARunFollowFromItsScenario) {
+  EXPECT_EQ(topology_of("default.yaml").roles(),
+            (Roles{Role::orchestrator, Role::plant, Role::atmosphere, Role::autopilot, Role::recorder}));
+  // A ship and a pilot on the glideslope.
+  EXPECT_EQ(topology_of("shared_world.yaml").roles(), (Roles{Role::orchestrator, Role::plant, Role::atmosphere,
+                                                             Role::ship, Role::autopilot, Role::pilot, Role::recorder}));
+  // And the anthropocentric variants: trajopt solves their desired trajectory.
+  const Topology ship_landing = topology_of("ship_landing.yaml");
+  EXPECT_EQ(ship_landing.roles(), (Roles{Role::orchestrator, Role::plant, Role::atmosphere, Role::ship,
+                                         Role::autopilot, Role::pilot, Role::recorder, Role::trajopt}));
+  EXPECT_EQ(ship_landing.services().size(), 7u);
+  EXPECT_EQ(landsim::dds::every_service(), ship_landing.services());
+}
+
+TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOtherRole) {
+  const Topology plain = topology_of("default.yaml"), world = topology_of("shared_world.yaml"),
+                 ship_landing = topology_of("ship_landing.yaml");
+  const char* state = "landsim/vehicle_state";
+  // The state goes to the orchestrator (progress), the atmosphere, the autopilot, the pilot and the recorder.
+  EXPECT_EQ(plain.peers(Role::plant, W, state),
+            (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::recorder}));
+  EXPECT_EQ(world.peers(Role::plant, W, state),
+            (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
+  EXPECT_EQ(world.peers(Role::atmosphere, R, state), Roles{Role::plant});
+  // Controls come from two roles when there is a pilot.
+  EXPECT_EQ(plain.peers(Role::plant, R, "landsim/controls"), Roles{Role::autopilot});
+  EXPECT_EQ(world.roles_on("landsim/controls", W), (Roles{Role::autopilot, Role::pilot}));
+  EXPECT_EQ(world.peers(Role::plant, R, "landsim/controls"), (Roles{Role::autopilot, Role::pilot}));
+  // The ship's state: to the autopilot, the pilot and the recorder; the recorder expects none without a ship.
+  EXPECT_EQ(world.peers(Role::ship, W, "landsim/ship_state"), (Roles{Role::autopilot, Role::pilot, Role::recorder}));
+  EXPECT_EQ(world.peers(Role::recorder, R, "landsim/ship_state"), Roles{Role::ship});
+  EXPECT_TRUE(plain.peers(Role::recorder, R, "landsim/ship_state").empty());
+  EXPECT_EQ(plain.topics(Role::autopilot, R), (std::vector<std::string>{state, "landsim/air_data", "landsim/step_grant"}));
+  // Events: every service writes them, the orchestrator and the recorder read them.
+  EXPECT_EQ(plain.peers(Role::plant, W, "landsim/event"), (Roles{Role::orchestrator, Role::recorder}));
+  EXPECT_EQ(plain.peers(Role::recorder, W, "landsim/event"), Roles{Role::orchestrator});
+  EXPECT_EQ(ship_landing.peers(Role::recorder, R, "landsim/event"),
+            (Roles{Role::plant, Role::atmosphere, Role::ship, Role::autopilot, Role::pilot, Role::trajopt}));
+  EXPECT_EQ(ship_landing.peers(Role::orchestrator, R, "landsim/event").size(), 7u);
+  // Grants to every service; the summary from the recorder.
+  EXPECT_EQ(plain.peers(Role::orchestrator, W, "landsim/step_grant"),
+            (Roles{Role::plant, Role::atmosphere, Role::autopilot, Role::recorder}));
+  EXPECT_EQ(plain.peers(Role::orchestrator, R, "landsim/summary"), Roles{Role::recorder});
+  // The optimizer's requests, in a run with an anthropocentric vehicle only.
+  EXPECT_EQ(ship_landing.peers(Role::trajopt, R, "landsim/optimization_request"), Roles{Role::autopilot});
+  EXPECT_EQ(ship_landing.peers(Role::autopilot, W, "landsim/optimization_request"), Roles{Role::trajopt});
+  EXPECT_EQ(ship_landing.peers(Role::autopilot, R, "landsim/optimization_reply"), Roles{Role::trajopt});
+  EXPECT_TRUE(world.roles_on("landsim/optimization_request", W).empty());
+}
+
+// An endpoint as the readiness check sees it.
+struct FakeEndpoint : landsim::dds::Endpoint {
+  FakeEndpoint(const char* t, Direction d) : topic_(t), direction_(d) {}
+  const char* topic() const override { return topic_; }
+  Direction direction() const override { return direction_; }
+  int matched() const override { return matched_; }
+  const char* topic_;
+  Direction direction_;
+  int matched_ = 0;
+};
+
+TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedItsPeers) {
+  FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
+      grant("landsim/step_grant", R);
+  const landsim::dds::Readiness atmosphere({&air, &event, &state, &grant}, Role::atmosphere, Topology());
+  EXPECT_FALSE(atmosphere.matched());
+  air.matched_ = 2;
+  event.matched_ = 2;
+  state.matched_ = 1;
+  grant.matched_ = 1;
+  EXPECT_FALSE(atmosphere.matched());
+  EXPECT_EQ(atmosphere.waiting_for(), "landsim/air_data: 2 of 3 readers (plant, autopilot, recorder)");
+  air.matched_ = 3;
+  EXPECT_TRUE(atmosphere.matched());
+  EXPECT_EQ(atmosphere.waiting_for(), "");
+}
+
+TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {
+  FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
+      grant("landsim/step_grant", R), controls("landsim/controls", W);
+  const auto message = [](const std::vector<const landsim::dds::Endpoint*>& endpoints, Role role, const Topology& run) {
+    try {
+      landsim::dds::Readiness r(endpoints, role, run);
+    } catch (const std::logic_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // One the table does not give the role.
+  EXPECT_EQ(message({&air, &event, &state, &grant, &controls}, Role::atmosphere, Topology()),
+            "atmosphere: it writes landsim/controls, which the table does not give the atmosphere (the topology of "
+            "libs/dds/src/topology.cpp and the service disagree)");
+  // One the table gives the role in this run, and the process lacks: the pilot reads the ship's state.
+  FakeEndpoint pilot_controls("landsim/controls", W), pilot_air("landsim/air_data", R);
+  const std::vector<const landsim::dds::Endpoint*> pilot{&pilot_controls, &event, &state, &pilot_air, &grant};
+  EXPECT_EQ(message(pilot, Role::pilot, Topology({.pilot = true})), "accepted");
+  EXPECT_EQ(message(pilot, Role::pilot, Topology({.ship = true, .pilot = true})),
+            "pilot: the table says it reads landsim/ship_state in this run, and it has no reader of it (the topology of "
+            "libs/dds/src/topology.cpp and the service disagree)");
+}
+
+}  // namespace
