@@ -1,4 +1,4 @@
-add_executable(landsim main.cpp run_folder.cpp processes.cpp distributed.cpp design_report.cpp flare_zone_report.cpp
-                       takeover_report.cpp optimize_command.cpp)
-target_link_libraries(landsim PRIVATE landsim_sim landsim_dds landsim_trajopt_client CLI11::CLI11 spdlog::spdlog)
+add_executable(landsim main.cpp run_folder.cpp processes.cpp launch.cpp distributed.cpp design_report.cpp
+                       flare_zone_report.cpp takeover_report.cpp optimize_command.cpp)
+target_link_libraries(landsim PRIVATE landsim_service_common landsim_trajopt_client CLI11::CLI11)
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")

@@ -5,24 +5,25 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 
+#include "landsim/dds/readiness.hpp"
 #include "landsim/dds/service.hpp"
+#include "launch.hpp"
 #include "processes.hpp"
 #include "run_folder.hpp"
+#include "run_topology.hpp"
 
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::string service_path(const std::string& name) {
-  return (fs::read_symlink("/proc/self/exe").parent_path() / ("landsim-" + name)).string();
-}
 
 namespace {
 
@@ -31,13 +32,27 @@ struct Progress {
   bool ended = false;
 };
 
+std::string join(const std::vector<std::string>& words, const std::string& separator) {
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : separator) + w;
+  return out;
+}
+
 }  // namespace
 
 int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
+  using landsim::dds::Role;
+  const landsim::dds::Topology topology = services::run_topology(s);
+  const std::vector<Role> elsewhere = started_elsewhere(topology, o.without, o.attach);  // before anything starts
+  const std::string option = o.attach ? "--attach" : "--without " + join(o.without, ",");
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
-  fs::create_directories(o.out);
-  write_manifest(o.out, s, "distributed, domain " + std::to_string(domain));
   const std::string scenario = fs::absolute(s.file).string();
+  const std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string());
+  fs::create_directories(o.out);
+  const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
+  write_manifest(o.out, s, "distributed",
+                 {"domain " + std::to_string(domain), "services " + names(services, false, " "),
+                  "started elsewhere " + elsewhere_line});
 
   landsim::dds::install_signal_handlers();
   landsim::dds::Participant p(domain, "orchestrator");
@@ -47,25 +62,20 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Reader<landsim::msg::Summary> summaries(p);
+  const landsim::dds::Readiness own(p.endpoints(), Role::orchestrator, topology);
 
-  std::vector<std::string> services{"atmosphere", "plant", "autopilot", "recorder"};
-  if (s.ship) services.push_back("ship");
-  for (const auto& v : s.vehicles)
-    if (v.pilot) {
-      services.push_back("pilot");  // one pilot process flies every vehicle's pilot
-      break;
-    }
+  std::cout << "landsim: run " << s.file << " on DDS domain " << domain << ": starting " << names(services, false)
+            << std::endl;
   Processes children;
-  if (!o.attach) {
-    for (const auto& name : services) {
-      std::vector<std::string> args{"--domain", std::to_string(domain), "--scenario", scenario, "--name", name};
-      if (name == "recorder") args.insert(args.end(), {"--out", o.out});
-      children.spawn(name, service_path(name), args, o.out + "/" + name + ".log");
-    }
-  }
+  for (const Launch& l : services)
+    if (l.elsewhere)
+      std::cout << "landsim: waiting " << o.connect_timeout << " s for the '" << l.name() << "' (" << option
+                << "); start one with:\n  " << l.command_line() << std::endl;
+    else
+      children.spawn(l.name(), l.program, l.args, o.out + "/" + l.name() + ".log");
 
   const auto start = Clock::now();
-  std::set<std::string> ready;
+  std::set<std::string> ready;  // the roles (and names) that announced ready
   std::map<unsigned, Progress> progress;
   for (const auto& v : s.vehicles) progress[static_cast<unsigned>(v.id)] = {};
   std::map<unsigned, landsim::msg::Summary> summary;
@@ -75,7 +85,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   // Everything that arrived, under the lock.
   const auto take = [&] {
     for (auto& e : events.pending()) {
-      if (e.kind() == "ready") ready.insert(e.source().to_string());
+      if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
       if (e.kind() == "recorded") recorded = true;
       if (e.kind() == "diverged" && !o.quiet) spdlog::warn("{}", e.text());
     }
@@ -104,24 +114,53 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     g.stop(true);
     g.reason(reason.substr(0, 128));
     grants.write(g);
+    // The services started elsewhere learn of the stop only from the grant: it reaches them before we leave.
+    if (!elsewhere.empty()) grants.acknowledged(std::chrono::seconds(1));
   };
-  const auto fail = [&](const std::string& why) {
+  const auto fail = [&](const std::string& why, const std::vector<std::string>& hints = {}) {
     std::cerr << "landsim: " << why << "; stopping the run\n";
+    for (const auto& h : hints) std::cerr << "landsim: " << h << "\n";
     stop(why);
     children.stop_all(1.5);
     return 4;
   };
+  const auto not_ready = [&](const std::vector<Role>& roles) {
+    std::vector<Role> out;
+    for (Role r : roles)
+      if (!ready.count(landsim::dds::role_name(r))) out.push_back(r);
+    return out;
+  };
+  const auto all_ready = [&] { return not_ready(topology.services()).empty() && own.matched(); };
 
-  // 1. Every service ready (its writers matched to the topology's readers).
-  const auto ready_deadline = start + std::chrono::seconds(60);
-  while (ready.size() < services.size()) {
-    p.wait_until([&] { take(); return ready.size() >= services.size(); }, std::chrono::milliseconds(100));
+  // 1. Every service ready (its endpoints matched to the topology's peers), and our own endpoints matched. Those
+  // started elsewhere have --connect-timeout to appear; then every service has 60 s.
+  const auto connect_deadline =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.connect_timeout));
+  auto ready_deadline = start + std::chrono::seconds(60);
+  bool appeared = elsewhere.empty();
+  while (!all_ready()) {
+    p.wait_until([&] { take(); return all_ready(); }, std::chrono::milliseconds(100));
     if (dead()) return fail(failure);
     if (landsim::dds::stop_requested()) return fail("interrupted");
+    const std::vector<Role> absent = not_ready(elsewhere);
+    if (!appeared && absent.empty()) {
+      appeared = true;
+      ready_deadline = std::max(ready_deadline, Clock::now() + std::chrono::seconds(60));
+    }
+    if (!absent.empty() && Clock::now() > connect_deadline) {
+      std::vector<std::string> hints;
+      for (const Launch& l : services)
+        if (std::find(absent.begin(), absent.end(), l.role) != absent.end())
+          hints.push_back("start the '" + l.name() + "' with: " + l.command_line());
+      std::ostringstream why;
+      why << "no " << quoted_names(absent) << " appeared on domain " << domain << " within " << o.connect_timeout
+          << " s (" << option << ")";
+      return fail(why.str(), hints);
+    }
     if (Clock::now() > ready_deadline) {
       std::string missing;
-      for (const auto& n : services)
-        if (!ready.count(n)) missing += " " + n;
+      for (Role r : not_ready(topology.services())) missing += " " + std::string(landsim::dds::role_name(r));
+      if (!own.matched()) missing += " (the orchestrator: " + own.waiting_for() + ")";
       return fail("services not ready within 60 s:" + missing);
     }
   }

@@ -1,8 +1,10 @@
 #pragma once
-// `landsim run` over DDS (DESIGN "Processes and data flow", "Time: lockstep"): spawns (or attaches to) the
-// services on the run's own domain, waits until each is ready, grants steps in a window, shows progress,
-// stops the run when a service dies, collects the summaries and writes the run folder.
+// `landsim run` over DDS (DESIGN "Processes and data flow", "Time: lockstep"): spawns the services of the run's
+// topology on its own domain — but those started elsewhere (--without, --attach), which it waits for — waits until
+// each is ready, grants steps in a window, shows progress, stops the run when a service dies, collects the
+// summaries and writes the run folder.
 #include <string>
+#include <vector>
 
 #include "landsim/sim/scenario.hpp"
 
@@ -12,15 +14,15 @@ struct DistributedOptions {
   std::string out;          // run folder
   double realtime = 0;      // > 0: pace the grants at this multiple of real time
   long window = 20;         // lockstep window W (frames a vehicle may run ahead of the slowest)
-  bool attach = false;      // do not spawn: services were started elsewhere on `domain`
+  bool attach = false;      // spawn none: every service is started elsewhere on `domain`
+  std::vector<std::string> without;  // the services started elsewhere (role names)
+  double connect_timeout = 30;       // s: for a service started elsewhere to announce ready
   int domain = -1;          // −1: pick a free one
   bool quiet = false;       // no progress lines
 };
 
-// Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed).
+// Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws
+// UsageError (usage_error.hpp) for a bad --without, before anything starts.
 int run_distributed(const sim::Scenario& s, const DistributedOptions& o);
-
-// The service executable `landsim-<name>` next to this program (build/bin).
-std::string service_path(const std::string& name);
 
 }  // namespace landsim::orchestrator

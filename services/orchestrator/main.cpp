@@ -23,6 +23,7 @@
 #include "distributed.hpp"
 #include "optimize_command.hpp"
 #include "run_folder.hpp"
+#include "usage_error.hpp"
 
 namespace {
 
@@ -142,7 +143,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--realtime", dist.realtime, "pace the run at this multiple of real time (0: as fast as possible)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--window", dist.window, "lockstep window W, frames")->check(CLI::Range(1, 10000));
-  run_cmd->add_flag("--attach", dist.attach, "do not spawn the services: attach to ones started on --domain");
+  run_cmd->add_flag("--attach", dist.attach, "spawn no service: attach to ones started on --domain (--without all)");
+  run_cmd->add_option("--without", dist.without, "services started elsewhere, comma-separated: wait for them")
+      ->delimiter(',');
+  run_cmd->add_option("--connect-timeout", dist.connect_timeout, "s to wait for the services started elsewhere")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
   run_cmd->add_flag("--quiet", dist.quiet, "no progress lines");
   orchestrator::OptimizeOptions optimize_options;
@@ -167,12 +172,11 @@ int main(int argc, char** argv) {
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);
     if (*design_cmd) return orchestrator::design_report(aircraft, config, airspeed, height, responses_csv);
-  } catch (const sim::InputError& e) {
-    std::cerr << "landsim: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "landsim: " << e.what() << "\n";
-    return 1;
+    // Bad input (a file, a command line) is 2, anything else 1.
+    const bool bad_input = dynamic_cast<const sim::InputError*>(&e) || dynamic_cast<const orchestrator::UsageError*>(&e);
+    return bad_input ? 2 : 1;
   }
   return 0;
 }

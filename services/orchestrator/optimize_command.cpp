@@ -11,8 +11,9 @@
 #include <stdexcept>
 
 #include "client.hpp"
-#include "distributed.hpp"
+#include "launch.hpp"
 #include "processes.hpp"
+#include "usage_error.hpp"
 
 namespace landsim::orchestrator {
 
@@ -20,11 +21,6 @@ namespace {
 
 using trajopt::Reply;
 using trajopt::Request;
-
-// A bad command line or parameter file (exit 2).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 double number(const std::string& text, const std::string& where) {
   std::size_t used = 0;

@@ -12,7 +12,8 @@
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
 
-void write_manifest(const std::string& dir, const sim::Scenario& s, const std::string& mode) {
+void write_manifest(const std::string& dir, const sim::Scenario& s, const std::string& mode,
+                    const std::vector<std::string>& lines) {
   fs::copy_file(s.file, fs::path(dir) / "scenario.yaml", fs::copy_options::overwrite_existing);
   fs::copy_file(s.aircraft_file, fs::path(dir) / "aircraft.yaml", fs::copy_options::overwrite_existing);
   std::ofstream m(fs::path(dir) / "manifest.txt");
@@ -21,6 +22,7 @@ void write_manifest(const std::string& dir, const sim::Scenario& s, const std::s
     << "aircraft " << s.aircraft_file << " (" << s.aircraft.name << ")\n"
     << "frame " << s.frame << " s\n"
     << "mode " << mode << "\n";
+  for (const auto& l : lines) m << l << "\n";
   for (const auto& v : s.vehicles) m << "vehicle " << v.id << " " << v.name << " (" << v.configuration << ")\n";
 }
 

@@ -2,12 +2,15 @@
 // A run folder (DESIGN "Runs"): manifest (scenario and aircraft copies, version, mode), one CSV per vehicle,
 // summary.json, and the per-vehicle summary table printed at the end.
 #include <string>
+#include <vector>
 
 #include "landsim/sim/runner.hpp"
 
 namespace landsim::orchestrator {
 
-void write_manifest(const std::string& dir, const sim::Scenario& s, const std::string& mode);
+// `lines`: what the mode adds ("domain 57", the services started and those started elsewhere).
+void write_manifest(const std::string& dir, const sim::Scenario& s, const std::string& mode,
+                    const std::vector<std::string>& lines = {});
 void write_summary(const std::string& dir, const sim::Scenario& s, const sim::RunResult& r, double wall_seconds);
 std::string summary_table(const sim::Scenario& s, const sim::RunResult& r);
 

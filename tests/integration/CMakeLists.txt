@@ -5,13 +5,17 @@ function(landsim_integration_test name)
   target_link_libraries(${name} PRIVATE landsim_sim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              LANDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-recorder landsim-ship)
+  add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-pilot landsim-recorder
+                   landsim-ship landsim-trajopt)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS integration)
 endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
 landsim_integration_test(test_interop test_interop.cpp)
+# `landsim run --without SERVICE`: services started elsewhere (issue 11).
+landsim_integration_test(test_without test_without.cpp)
+target_link_libraries(test_without PRIVATE landsim_dds)
 add_dependencies(test_interop landsim-cyclone-consumer)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)

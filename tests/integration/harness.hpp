@@ -2,12 +2,14 @@
 // Running `landsim` and its services as real processes from a test, and reading what they wrote.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -37,6 +39,19 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
+// A copy of deploy/scenarios/<name> in dir (its aircraft found from there), ended at `seconds` when given; its path,
+// on every service's command line, tells this test's processes from those of runs in parallel.
+inline std::string scenario_copy(const std::string& dir, const std::string& name, double seconds = 0) {
+  std::string text = read_file(scenario(name));
+  const std::string aircraft = "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/";
+  text.replace(text.find("aircraft: ../aircraft/"), 22, aircraft);
+  if (seconds > 0)
+    text = std::regex_replace(text, std::regex("\n  time: [0-9.]+ s"), "\n  time: " + std::to_string(seconds) + " s");
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
 inline std::vector<std::string> lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> out;
@@ -58,9 +73,11 @@ inline std::vector<std::string> fields(const std::string& line) {
   return out;
 }
 
-// A started process; its stdout+stderr go to a file.
+// A started process, the leader of a process group of its own (with the services it starts); its stdout+stderr go
+// to a file. The group is killed when the Process goes, whatever the test's outcome: a test leaves nothing behind.
 struct Process {
   pid_t pid = -1;
+  pid_t group = -1;
   std::string output_file;
   int wait() {
     int status = 0;
@@ -83,18 +100,25 @@ struct Process {
   }
   std::string output() const { return read_file(output_file); }
   ~Process() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
+    if (group > 0) kill(-group, SIGKILL);
+    if (pid > 0) waitpid(pid, nullptr, 0);
   }
+  Process() = default;
+  Process(Process&& o) noexcept : pid(o.pid), group(o.group), output_file(std::move(o.output_file)) {
+    o.pid = o.group = -1;
+  }
+  Process& operator=(Process&&) = delete;
 };
 
 inline Process start(const std::vector<std::string>& argv, const std::string& output_file) {
   Process p;
   p.output_file = output_file;
+  const pid_t test = getpid();
   p.pid = fork();
   if (p.pid == 0) {
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // the test killed (a timeout): its processes go too
+    if (getppid() != test) _exit(127);
     FILE* f = std::fopen(output_file.c_str(), "w");
     if (f) {
       dup2(fileno(f), 1);
@@ -106,7 +130,24 @@ inline Process start(const std::vector<std::string>& argv, const std::string& ou
     execv(args[0], args.data());
     _exit(127);
   }
+  setpgid(p.pid, p.pid);  // as the child does: whichever runs first
+  p.group = p.pid;
   return p;
+}
+
+// The first process whose command line contains all the needles (−1: none).
+inline pid_t find_process(const std::vector<std::string>& needles) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = read_file(entry.path() / "cmdline");
+    for (auto& c : cmd)
+      if (c == '\0') c = ' ';
+    bool all = true;
+    for (const auto& n : needles) all = all && cmd.find(n) != std::string::npos;
+    if (all) return std::stoi(name);
+  }
+  return -1;
 }
 
 // Runs to completion; returns the exit code and fills output.

@@ -14,14 +14,7 @@ using namespace harness;
 namespace {
 
 // The shared-world scenario shortened to `seconds`.
-std::string shared_world(const std::string& dir, double seconds) {
-  std::string text = read_file(scenario("shared_world.yaml"));
-  text.replace(text.find("aircraft: ../aircraft/"), 22, "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/");
-  text.replace(text.find("  time: 60 s"), 12, "  time: " + std::to_string(seconds) + " s");
-  const std::string path = dir + "/shared_world.yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string shared_world(const std::string& dir, double seconds) { return scenario_copy(dir, "shared_world.yaml", seconds); }
 
 TEST(Distributed, GivesBitForBitTheInProcessStateHistories) {
   const std::string dir = temp_dir();

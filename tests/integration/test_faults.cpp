@@ -10,21 +10,6 @@ using namespace harness;
 
 namespace {
 
-// The first process whose command line contains all the needles.
-pid_t find_process(const std::vector<std::string>& needles) {
-  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmd = read_file(entry.path() / "cmdline");
-    for (auto& c : cmd)
-      if (c == '\0') c = ' ';
-    bool all = true;
-    for (const auto& n : needles) all = all && cmd.find(n) != std::string::npos;
-    if (all) return std::stoi(name);
-  }
-  return -1;
-}
-
 // Every line of every CSV has the header's number of fields.
 void expect_readable_csvs(const std::string& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -44,12 +29,7 @@ class KillService : public ::testing::TestWithParam<std::string> {};
 TEST_P(KillService, StopsTheRunWithinTwoSecondsNamingIt) {
   const std::string service = GetParam();
   const std::string dir = temp_dir("-" + service);
-  // A copy of the scenario of our own: its path, on every service's command line, tells our processes from
-  // those of runs in parallel.
-  std::string text = read_file(scenario("shared_world.yaml"));
-  text.replace(text.find("aircraft: ../aircraft/"), 22, "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/");
-  const std::string file = dir + "/shared_world.yaml";
-  std::ofstream(file) << text;
+  const std::string file = scenario_copy(dir, "shared_world.yaml");  // a copy of our own: its path tells our processes
   // Paced at 5x real time so that the run is surely in the middle when the service dies.
   Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/run", "--realtime", "5", "--quiet"},
                           dir + "/landsim.txt");

@@ -11,14 +11,7 @@ using namespace harness;
 
 namespace {
 
-std::string short_default(const std::string& dir, double seconds) {
-  std::string text = read_file(scenario("default.yaml"));
-  text.replace(text.find("aircraft: ../aircraft/"), 22, "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/");
-  text.replace(text.find("  time: 150 s"), 13, "  time: " + std::to_string(seconds) + " s");
-  const std::string path = dir + "/scenario.yaml";
-  std::ofstream(path) << text;
-  return path;
-}
+std::string short_default(const std::string& dir, double seconds) { return scenario_copy(dir, "default.yaml", seconds); }
 
 // A domain for this test alone (the orchestrator's own picks start at 10).
 int test_domain() { return 231 - static_cast<int>(getpid() % 8); }
