@@ -2,6 +2,10 @@
 // reads each topic, and what a process waits for before it is ready.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "landsim/dds/readiness.hpp"
@@ -70,6 +74,38 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(ship_landing.peers(Role::autopilot, W, "landsim/optimization_request"), Roles{Role::trajopt});
   EXPECT_EQ(ship_landing.peers(Role::autopilot, R, "landsim/optimization_reply"), Roles{Role::trajopt});
   EXPECT_TRUE(world.roles_on("landsim/optimization_request", W).empty());
+}
+
+// docs/topic-contract.md renders the table: every role's row names the topics it writes and reads in some run.
+TEST(Topology, TheDocsTableIsTheTableInCode) {
+  std::ifstream in(std::string(LANDSIM_SOURCE_DIR) + "/docs/topic-contract.md");
+  const Topology every_run({.ship = true, .pilot = true, .anthropocentric = true});
+  const auto topics_in = [](const std::string& cell) {
+    std::set<std::string> out;
+    const std::regex name("`([a-z_]+)`");
+    for (auto it = std::sregex_iterator(cell.begin(), cell.end(), name); it != std::sregex_iterator(); ++it)
+      out.insert("landsim/" + (*it)[1].str());
+    return out;
+  };
+  std::set<Role> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, '|');) cells.push_back(c);
+    if (cells.size() != 5) continue;  // "| role | process | writes | reads |": an empty cell first
+    std::istringstream first(cells[1]);
+    std::string word;
+    first >> word;
+    const auto role = landsim::dds::role_named(word);
+    if (!role) continue;
+    rows.insert(*role);
+    for (const auto& [cell, d] : {std::pair{cells[3], W}, std::pair{cells[4], R}}) {
+      const auto in_code = every_run.topics(*role, d);
+      EXPECT_EQ(topics_in(cell), std::set<std::string>(in_code.begin(), in_code.end()))
+          << word << " " << landsim::dds::direction_name(d);
+    }
+  }
+  EXPECT_EQ(rows.size(), every_run.roles().size());
 }
 
 // An endpoint as the readiness check sees it.
