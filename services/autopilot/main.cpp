@@ -21,10 +21,19 @@ int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kAutopilot;
   role.serves = [](const sim::Vehicle&) { return true; };
-  role.source = [](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service& service) {
-    const auto ask = [&service](const sim::Vehicle& flown) {
+  // One client of trajopt for the process, created with the first anthropocentric vehicle before the process is
+  // ready (its endpoints are in the run's topology), owned by the vehicles' sources (they go before the participant).
+  std::weak_ptr<trajopt::OptimizationClient> shared_client;
+  role.source = [&shared_client](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service& service) {
+    std::shared_ptr<trajopt::OptimizationClient> client = shared_client.lock();
+    if (v.anthropocentric && !client) {
+      client = std::make_shared<trajopt::OptimizationClient>(service.participant(),
+                                                             trajopt::requester_name(service.participant()));
+      shared_client = client;
+    }
+    const auto ask = [client](const sim::Vehicle& flown) {
       spdlog::info("landsim-autopilot: asking landsim-trajopt for {}'s desired trajectory", flown.name);
-      return trajopt::request_desired_trajectory(service.participant(), flown.id, flown.nominal_wind, kTrajoptTimeout);
+      return trajopt::request_desired_trajectory(*client, flown.id, flown.nominal_wind, kTrajoptTimeout);
     };
     std::optional<control::DesiredTrajectory> solved;
     if (v.anthropocentric && !v.lands_on_deck()) solved = ask(v);

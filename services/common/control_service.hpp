@@ -48,10 +48,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
     if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, {}};
   std::map<long, landsim::msg::ShipState> ships;  // one ship for every vehicle, by step
-  // plant, recorder; and the plant, atmosphere (and ship) writing to us (both ends of each pair matched)
-  service.announce_ready([&] {
-    return controls.matched() >= 2 && states.matched() >= 1 && air.matched() >= 1 && (!scenario.ship || ship.matched() >= 1);
-  });
+  service.announce_ready(run_topology(scenario));
 
   const auto ready = [&](const Channel& c) { return c.inputs.complete(c.next) && (!scenario.ship || ships.count(c.next)); };
   const auto sort_in = [&] {

@@ -1,12 +1,13 @@
 #pragma once
-// Service start-up shared by the processes: the scenario (already validated by `landsim`), the vehicles this
-// process serves; the conversions of topic samples are in messages.hpp.
+// Service start-up shared by the processes: the scenario (already validated by `landsim`) and its run's topology,
+// the vehicles this process serves; the conversions of topic samples are in messages.hpp.
 #include <sstream>
 #include <vector>
 
 #include "landsim/dds/service.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "messages.hpp"
+#include "run_topology.hpp"
 
 namespace landsim::services {
 

@@ -53,10 +53,7 @@ int main(int argc, char** argv) try {
     r.arbiter = std::make_unique<sim::Arbiter>(*v);
     runs.emplace(static_cast<unsigned>(v->id), std::move(r));
   }
-  // atmosphere, autopilot, recorder, orchestrator read states; orchestrator and recorder read the ends.
-  service.announce_ready([&] {
-    return states.matched() >= 4 && ends.matched() >= 2 && air.matched() >= 1 && controls.matched() >= 1;
-  });
+  service.announce_ready(services::run_topology(s));
   for (auto& [id, r] : runs) {  // the trim points, for the air at them (step −1)
     if (const auto point = sim::trim_point(*r.v)) {
       auto m = services::state_message(id, -1, 0.0, State::Zero(), Controls::Zero(), "");

@@ -11,6 +11,7 @@
 #include "landsim/sim/csv_writer.hpp"
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
+#include "landsim/sim/vehicle_recording.hpp"
 #include "run.h"
 #include "service_scenario.hpp"
 #include "events.h"
@@ -52,10 +53,7 @@ struct VehicleRecord {
   std::map<std::string, std::map<long, landsim::msg::Controls>> controls;  // by source, by step
   long next = 0;                      // the next frame to join
   std::optional<landsim::msg::VehicleEnd> end;
-  std::optional<sim::Sample> last;  // the latest joined frame
-  long last_inputs = 0;             // the step of its inputs (the one before, for a touchdown state)
-  bool last_written = false;
-  sim::ApproachMonitor approach;    // of the frames written, as the in-process runner's (SPEC §15)
+  std::unique_ptr<sim::VehicleRecording> recording;  // the frames written, as the in-process runner's
   bool finished = false;
   std::map<std::string, long> last_step;  // per topic, for gap detection
 };
@@ -97,14 +95,12 @@ int main(int argc, char** argv) try {
     VehicleRecord r;
     r.v = &v;
     r.frames = std::make_unique<sim::CsvWriter>(dir + "vehicle_" + std::to_string(v.id) + ".csv", false);
+    r.recording = std::make_unique<sim::VehicleRecording>(s, v, [frames = r.frames.get()](const sim::Sample& x) {
+      frames->write(x);
+    });
     vehicles.emplace(static_cast<unsigned>(v.id), std::move(r));
   }
-  // The orchestrator reads the summary; and every writer we record has matched our reader (a reader that
-  // matches late misses the samples written before: the topics are volatile).
-  service.announce_ready([&] {
-    return summary.matched() >= 1 && states.matched() >= 1 && air.matched() >= 1 && controls.matched() >= 1 &&
-           ends.matched() >= 1 && (!s.ship || ship.matched() >= 1);
-  });
+  service.announce_ready(services::run_topology(s));
 
   long ship_last = -1;
   std::map<long, ship::ShipState> ships;  // by step: the deck's axes of a deck landing's frames
@@ -188,17 +184,6 @@ int main(int argc, char** argv) try {
                      m.source().c_str(), m.kind().c_str(), m.text().c_str());
     st.clear(), ai.clear(), co.clear(), en.clear(), sh.clear(), ev.clear();
 
-    // The last frame in the landing's axes: the deck's from the ship's topic at the frame's inputs' step, carried on
-    // to a touchdown inside the frame.
-    const auto landing = [&](const VehicleRecord& r) {
-      const auto ship_at = ships.find(r.last_inputs);
-      if (ship_at == ships.end()) return sim::in_landing_axes(*r.v, *r.last, std::nullopt);
-      return sim::in_landing_axes(*r.v, *r.last, ship::advanced(ship_at->second, r.last->t));
-    };
-    const auto write_frame = [&](VehicleRecord& r) {
-      r.frames->write(*r.last);
-      r.approach.add(landing(r));
-    };
     // Join frames in order: state k + air k + the engaged source's controls k (and the ship at k for a deck
     // landing); the touchdown state with the frame before's inputs.
     for (auto& [id, r] : vehicles) {
@@ -213,10 +198,9 @@ int main(int argc, char** argv) try {
           const atmosphere::AirData a = services::air_of(r.air.at(inputs));
           const Controls u = services::controls_of(engaged.at(inputs));
           const State x = services::state_of(st_it->second);
-          r.last = sim::make_sample(r.v->id, r.next, st_it->second.t(), x, u, a, sim::derive(s, *r.v, x, u, a));
-          r.last_inputs = inputs;
-          r.last_written = r.next % s.output_every == 0;
-          if (r.last_written) write_frame(r);
+          const auto ship_at = ships.find(inputs);
+          r.recording->frame(sim::make_sample(r.v->id, r.next, st_it->second.t(), x, u, a, sim::derive(s, *r.v, x, u, a)),
+                             ship_at == ships.end() ? std::nullopt : std::optional(ship_at->second));
           r.states.erase(r.next);
           // Frame k's inputs stay until k + 1 is joined (a touchdown state inside frame k + 1 needs them).
           r.air.erase(inputs - 1);
@@ -225,10 +209,11 @@ int main(int argc, char** argv) try {
           continue;  // every frame whose parts are in, not one a batch
         }
         // The vehicle's last frame is joined: the end (which may arrive before or after it) closes the file.
-        if (!(r.end && r.last && r.next > r.end->step())) break;
-        if (!r.last_written) write_frame(r);
+        if (!(r.end && r.recording->last() && r.next > r.end->step())) break;
         r.finished = true;
-        const sim::Sample& last = *r.last;
+        const sim::VehicleResult& result =
+            r.recording->finish(sim::end_reason(r.end->reason().to_string()), r.end->message().to_string());
+        const sim::Sample& last = result.last;
         landsim::msg::Summary m;
         m.vehicle(id);
         m.name(r.v->name.substr(0, 64));
@@ -243,12 +228,12 @@ int main(int argc, char** argv) try {
         m.pitch(last.x[kTheta]);
         m.bank(last.x[kGamma]);
         m.heading(last.x[kPsi]);
-        const sim::Sample in_landing = landing(r);
+        const sim::Sample& in_landing = result.landing;
         m.landing_x(in_landing.x[kXg]);
         m.landing_height(in_landing.x[kYg]);
         m.landing_z(in_landing.x[kZg]);
         m.landing_heading(in_landing.x[kPsi]);
-        const sim::ApproachSummary& a = r.approach.summary();
+        const sim::ApproachSummary& a = result.approach;
         m.peak_load_factor(a.peak_load_factor);
         m.max_glideslope_deviation(a.max_glideslope_deviation);
         m.max_lateral_deviation(a.max_lateral_deviation);

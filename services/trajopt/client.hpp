@@ -41,6 +41,7 @@ class OptimizationClient {
     return await(send(q), timeout, on_progress);
   }
   const std::string& requester() const { return requester_; }
+  int domain() const { return participant_.domain(); }
 
  private:
   void sort_replies();  // with the participant's lock held

@@ -12,17 +12,12 @@
 
 namespace landsim::trajopt {
 
-DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
-                                             const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout) {
-  // A requester name of its own per call: request ids stay unique among the processes and calls of a run.
-  static std::atomic<int> calls{0};
-  const std::string requester =
-      participant.name().substr(0, 24) + "-" + std::to_string(getpid()) + "-" + std::to_string(calls++);
+DesiredTrajectory request_desired_trajectory(OptimizationClient& client, int vehicle, const Eigen::Vector3d& nominal_wind,
+                                             std::chrono::milliseconds timeout) {
   const std::string what = "desired trajectory of vehicle " + std::to_string(vehicle);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  OptimizationClient client(participant, requester);
   if (!client.connect(timeout))
-    throw std::runtime_error(what + ": no landsim-trajopt answers on domain " + std::to_string(participant.domain()) +
+    throw std::runtime_error(what + ": no landsim-trajopt answers on domain " + std::to_string(client.domain()) +
                              " within " + std::to_string(timeout.count()) + " ms");
   const auto left = std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
                                                                deadline - std::chrono::steady_clock::now()));
@@ -38,6 +33,18 @@ DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& particip
   }
   if (r.status() != "ok") throw std::runtime_error(what + ": landsim-trajopt refused: " + r.message().to_string());
   return desired_trajectory_of(r);
+}
+
+DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
+                                             const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout) {
+  OptimizationClient client(participant, requester_name(participant));
+  return request_desired_trajectory(client, vehicle, nominal_wind, timeout);
+}
+
+std::string requester_name(const landsim::dds::Participant& participant) {
+  // A requester name of its own per client: request ids stay unique among the processes and clients of a run.
+  static std::atomic<int> clients{0};
+  return participant.name().substr(0, 24) + "-" + std::to_string(getpid()) + "-" + std::to_string(clients++);
 }
 
 }  // namespace landsim::trajopt

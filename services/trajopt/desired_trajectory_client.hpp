@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "landsim/control/desired_trajectory.hpp"
+#include "client.hpp"
 #include "landsim/dds/participant.hpp"
 
 namespace landsim::trajopt {
@@ -19,7 +20,12 @@ using control::DesiredTrajectory;
 // `timeout` bounds the whole call (a runway capture takes ≈ 5 s of the service's CPU). Throws std::runtime_error
 // naming the vehicle and the cause: no trajopt answering, no reply in time (or a signal), the service's error
 // message, a malformed reply.
+DesiredTrajectory request_desired_trajectory(OptimizationClient& client, int vehicle, const Eigen::Vector3d& nominal_wind,
+                                             std::chrono::milliseconds timeout);
+// The same with a client of its own on the participant, for one request.
 DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
                                              const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout);
+// A requester name unique among the processes and clients of a run.
+std::string requester_name(const landsim::dds::Participant& participant);
 
 }  // namespace landsim::trajopt

@@ -3,18 +3,21 @@
 // ship_guidance (SPEC §14) at once on this loop, glideslope_capture (§11), identify_criterion (§12) and
 // desired_trajectory (§13, of the --scenario's vehicles) on worker threads with progress replies. Every request is
 // checked and caught on its own: a bad one gets an error reply naming the field, and the service answers the next.
-// Needs no run: started by hand, by `landsim optimize`, or by a run with its scenario.
+// Needs no run: started by hand or by `landsim optimize`; with --scenario it is part of that run (`landsim run` starts
+// it when a vehicle is anthropocentric) and announces ready like every service.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <optional>
+#include <thread>
 
-#include "landsim/dds/endpoints.hpp"
+#include "landsim/dds/service.hpp"
 #include "landsim/sim/aircraft_file.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "named_parameters.hpp"
 #include "problems.hpp"
+#include "run_topology.hpp"
 #include "work_queue.hpp"
 
 using namespace landsim;
@@ -28,7 +31,7 @@ struct Options {
   std::string aircraft = LANDSIM_DEFAULT_AIRCRAFT;
   std::string configuration = "approach_flaps20";
   int workers = 2;
-  std::string scenario;  // the run's, for desired_trajectory; none: that kind is refused
+  std::string scenario;  // the run this process is part of, for desired_trajectory (empty: none, that kind is refused)
 };
 
 Options parse_options(int argc, char** argv) {
@@ -40,7 +43,7 @@ Options parse_options(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--configuration", o.configuration, "the aircraft's configuration");
   app.add_option("--workers", o.workers, "threads for the long requests")->check(CLI::Range(1, 64));
-  app.add_option("--scenario", o.scenario, "the run's scenario: its vehicles' desired_trajectory (optional)")
+  app.add_option("--scenario", o.scenario, "the run's scenario: part of that run, its vehicles' desired_trajectory")
       ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);
@@ -61,10 +64,22 @@ int main(int argc, char** argv) try {
   const std::optional<sim::Scenario> scenario =
       options.scenario.empty() ? std::nullopt : std::optional(sim::load_scenario(options.scenario));
   const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};
-  landsim::dds::install_signal_handlers();
-  landsim::dds::Participant participant(options.domain, options.name);
+  landsim::dds::Service service({.domain = options.domain, .scenario = options.scenario, .name = options.name,
+                                 .out = {}, .vehicles = {}, .role = landsim::dds::Role::trajopt});
+  landsim::dds::Participant& participant = service.participant();
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
   landsim::dds::Writer<landsim::msg::OptimizationReply> replies(participant);
+  // Part of a run: ready once the run's other services are matched — announced beside the serving, since trajopt
+  // answers whoever asks at any time (a run's autopilot asks before the run is ready, a test with no run at all).
+  std::thread announcer;
+  if (scenario) announcer = std::thread([&] { service.announce_ready(services::run_topology(*scenario)); });
+  struct Join {
+    std::thread& t;
+    ~Join() {  // also when the service leaves on an error: the announcer stops as on a signal
+      landsim::dds::request_stop();
+      if (t.joinable()) t.join();
+    }
+  } join{announcer};
 
   const auto send = [&](Reply r, const std::chrono::steady_clock::time_point& start) {
     r.compute_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

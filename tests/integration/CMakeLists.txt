@@ -5,7 +5,8 @@ function(landsim_integration_test name)
   target_link_libraries(${name} PRIVATE landsim_sim GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              LANDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-recorder landsim-ship)
+  add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-pilot landsim-recorder
+                   landsim-ship landsim-trajopt)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS integration)
 endfunction()
 
@@ -16,6 +17,9 @@ landsim_integration_test(test_interop test_interop.cpp)
 landsim_integration_test(test_swap test_swap.cpp)
 target_link_libraries(test_swap PRIVATE landsim_dds)
 add_dependencies(test_swap landsim-pilot landsim-cyclone-autopilot)  # the autopilot replaced by tests/interop's
+# `landsim run --without SERVICE`: services started elsewhere (issue 11).
+landsim_integration_test(test_without test_without.cpp)
+target_link_libraries(test_without PRIVATE landsim_dds)
 add_dependencies(test_interop landsim-cyclone-consumer)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)

@@ -54,10 +54,12 @@ void expect_the_flight_follows_the_replacement(const std::string& file, const st
 
 TEST(Swap, TheShipStartedByHandIsTheShipTheAircraftLandOn) {
   const std::string dir = temp_dir();
-  const std::string file = edited_copy("ship_landing.yaml", dir, "ship_landing.yaml", {});
+  // 500 s: the faster ship takes the last variant longer to catch.
+  const std::pair<std::string, std::string> longer{"end: {time: 400 s", "end: {time: 500 s"};
+  const std::string file = edited_copy("ship_landing.yaml", dir, "ship_landing.yaml", {longer});
   // The same world but a ship that sails 25° to port of the original course and 2 m/s faster.
   const std::string moved = edited_copy("ship_landing.yaml", dir, "ship_moved.yaml",
-                                        {{"course: 0 deg", "course: 25 deg"}, {"speed: 12 m/s", "speed: 14 m/s"}});
+                                        {{"course: 0 deg", "course: 25 deg"}, {"speed: 12 m/s", "speed: 14 m/s"}, longer});
   expect_the_flight_follows_the_replacement(file, moved, "ship", 3, dir);
   const std::string summary = read_file(dir + "/distributed/summary.json");
   EXPECT_EQ(count(summary, "\"landed_on\": \"deck\""), 3u) << summary;

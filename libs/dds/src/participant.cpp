@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -32,6 +33,7 @@ void install_signal_handlers() {
 }
 
 bool stop_requested() { return g_stop.load(); }
+void request_stop() { g_stop.store(true); }
 
 int reserve_domain() {
   // Domains 10…229 (Fast DDS ports stay below 65535 up to 232); start from the pid so parallel runs spread.
@@ -77,6 +79,12 @@ fdds::Topic* Participant::topic_for(const char* name, const std::function<fdds::
   if (!t) throw std::runtime_error(std::string("cannot create the DDS topic ") + name);
   topics_[name] = t;
   return t;
+}
+
+void Participant::attach(const Endpoint* e) { endpoints_.push_back(e); }
+
+void Participant::detach(const Endpoint* e) {
+  endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), e), endpoints_.end());
 }
 
 void Participant::notify() {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "landsim/airframe/plant.hpp"
 #include "landsim/airframe/touchdown.hpp"
@@ -10,6 +11,7 @@
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/pilot_controls.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
+#include "landsim/sim/vehicle_recording.hpp"
 #include "landsim/sim/vehicle_frame.hpp"
 
 namespace landsim::sim {
@@ -26,6 +28,12 @@ std::string_view end_reason_name(EndReason r) {
     case EndReason::kDiverged: return "diverged";
   }
   return "?";
+}
+
+EndReason end_reason(std::string_view name) {
+  for (EndReason r : {EndReason::kEndTime, EndReason::kTouchdown, EndReason::kDiverged})
+    if (name == end_reason_name(r)) return r;
+  throw std::invalid_argument("no end reason '" + std::string(name) + "'");
 }
 
 bool RunResult::diverged() const {
@@ -50,22 +58,22 @@ struct VehicleRun {
   Controls flown;  // over the frame before
   std::optional<control::AutolandMode> mode;  // the autoland's, after the step before
   bool done = false;
+  VehicleRecording recording;
   VehicleResult result;
-  ApproachMonitor monitor;
 
-  VehicleRun(const Scenario& scenario, const Vehicle& vehicle, const DesiredTrajectorySolver& desired)
+  VehicleRun(const Scenario& scenario, const Vehicle& vehicle, const DesiredTrajectorySolver& desired,
+             const SampleSink& sink)
       : s(scenario), v(vehicle),
         plant(s.aircraft, s.config(v), s.model, s.frame, s.atmosphere.density_model, s.stop_at_touchdown),
-        arbiter(v), automatic(s, v, desired) {
+        arbiter(v), automatic(s, v, desired), recording(s, v, sink) {
     if (v.pilot) pilot.emplace(s, v);
     const auto point = trim_point(v);
     const InitialCondition start = initial_condition(s, v, point ? s.atmosphere.at(*point, 0.0) : atmosphere::AirData{});
     x = start.x;
     flown = start.u;
-    result.vehicle = v.id;
   }
 
-  void frame(long k, const SampleSink& sink) {
+  void frame(long k) {
     const double t = static_cast<double>(k) * s.frame;
     const ControlRole engaged = arbiter.decide(t, airframe::main_gear_height(x, s.aircraft), mode);
     ControlInputs in{k, t, x, flown, s.atmosphere.at(Eigen::Vector3d(x[kXg], x[kYg], x[kZg]), t), std::nullopt, false};
@@ -79,40 +87,17 @@ struct VehicleRun {
       if (in.engaged) u = pilot_u;
     }
     const atmosphere::AirData& air = in.air;
-    result.last = make_sample(v.id, k, t, x, u, air, derive(s, v, x, u, air));
-    result.last.pilot_engaged = engaged == ControlRole::kPilot;
-    result.steps = k;
-    const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air);
+    const auto sample = [&](long step, double time) {
+      Sample r = make_sample(v.id, step, time, x, u, air, derive(s, v, x, u, air));
+      r.pilot_engaged = engaged == ControlRole::kPilot;
+      return r;
+    };
+    recording.frame(sample(k, t), in.ship);
+    const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air);  // an end before the integration keeps state k
     flown = u;
-    if (out.end && *out.end != EndReason::kTouchdown) {  // found before the integration: x is still state k
-      finish(*out.end, out.message, in.ship, sink);
-      return;
-    }
-    if (k % s.output_every == 0) record(result.last, in.ship, sink);
-    if (out.end) {
-      result.last = make_sample(v.id, k + 1, out.t, x, u, air, derive(s, v, x, u, air));
-      result.last.pilot_engaged = engaged == ControlRole::kPilot;
-      result.steps = k + 1;
-      finish(EndReason::kTouchdown, {}, in.ship, sink);
-    }
-  }
-
-  // ship: at the step of the frame's inputs, carried on to a touchdown inside the frame (as the recorder does).
-  Sample landing(const Sample& sample, const std::optional<ship::ShipState>& ship) const {
-    return in_landing_axes(v, sample, ship ? std::optional(ship::advanced(*ship, sample.t)) : std::nullopt);
-  }
-
-  void record(const Sample& sample, const std::optional<ship::ShipState>& ship, const SampleSink& sink) {
-    monitor.add(landing(sample, ship));
-    sink(sample);
-  }
-
-  void finish(EndReason reason, std::string message, const std::optional<ship::ShipState>& ship, const SampleSink& sink) {
-    result.reason = reason;
-    result.message = std::move(message);
-    record(result.last, ship, sink);
-    result.landing = landing(result.last, ship);
-    result.approach = monitor.summary();
+    if (!out.end) return;
+    if (*out.end == EndReason::kTouchdown) recording.frame(sample(k + 1, out.t), in.ship);  // inside frame k
+    result = recording.finish(*out.end, out.message);
     done = true;
   }
 };
@@ -121,11 +106,11 @@ struct VehicleRun {
 
 RunResult run_in_process(const Scenario& s, const SampleSink& sink, const DesiredTrajectorySolver& desired) {
   std::vector<std::unique_ptr<VehicleRun>> runs;
-  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired));
+  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired, sink));
   for (long k = 0;; ++k) {
     bool all_done = true;
     for (auto& r : runs) {
-      if (!r->done) r->frame(k, sink);
+      if (!r->done) r->frame(k);
       all_done = all_done && r->done;
     }
     if (all_done) break;

@@ -31,6 +31,7 @@ Sample make_sample(int vehicle, long step, double t, const State& x, const Contr
 
 enum class EndReason { kEndTime, kTouchdown, kDiverged };
 std::string_view end_reason_name(EndReason r);
+EndReason end_reason(std::string_view name);  // of end_reason_name; throws std::invalid_argument for another
 
 // SPEC §15 over the final approach (from the glideslope's capture), in the landing's axes (touchdown_evaluation.hpp's
 // ApproachMonitor): of the recorded frames (every output_every-th and the last), so that the distributed recorder
