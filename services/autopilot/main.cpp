@@ -3,6 +3,7 @@
 // autoland's mode on each Controls (a takeover's trigger) and its changes as events. An anthropocentric autoland's
 // desired trajectory (SPEC §13) is landsim-trajopt's answer, asked once: on a runway before the run, over a deck at
 // step 0, in the air over the deck that the ship's state gives.
+#include <algorithm>
 #include <memory>
 
 #include "control_service.hpp"
@@ -21,12 +22,14 @@ int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kAutopilot;
   role.serves = [](const sim::Vehicle&) { return true; };
-  // One client of trajopt for the process, created with the first anthropocentric vehicle before the process is
-  // ready (its endpoints are in the run's topology), owned by the vehicles' sources (they go before the participant).
+  // One client of trajopt for the process when the run has an anthropocentric vehicle (whichever vehicles this process
+  // serves: the endpoints are in the run's topology), created before the process is ready and owned by the vehicles'
+  // sources (they go before the participant).
   std::weak_ptr<trajopt::OptimizationClient> shared_client;
   role.source = [&shared_client](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service& service) {
     std::shared_ptr<trajopt::OptimizationClient> client = shared_client.lock();
-    if (v.anthropocentric && !client) {
+    const bool run_asks = std::any_of(s.vehicles.begin(), s.vehicles.end(), [](const auto& w) { return w.anthropocentric; });
+    if (run_asks && !client) {  // the run's topology gives every autopilot trajopt's endpoints
       client = std::make_shared<trajopt::OptimizationClient>(service.participant(),
                                                              trajopt::requester_name(service.participant()));
       shared_client = client;

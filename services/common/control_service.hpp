@@ -5,7 +5,9 @@
 // computes only its own source's controls; the plant's arbitration says which one flies (docs/topic-contract.md).
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -35,6 +37,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
     const sim::Vehicle* v;
     VehicleSource source;
     long next = 0;  // the step whose controls come next
+    bool done = false;  // its touchdown state came, or its last step was answered
     landsim::dds::StepJoin<landsim::msg::VehicleState, landsim::msg::AirData> inputs;
   };
   const auto options = landsim::dds::parse_service_options(argc, argv, name);
@@ -46,15 +49,18 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   landsim::dds::Writer<landsim::msg::Controls> controls(service.participant());
   std::map<unsigned, Channel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
-    if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, {}};
+    if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, false, {}};
+  const long last_step = std::lround(scenario.end_time / scenario.frame);
   std::map<long, landsim::msg::ShipState> ships;  // one ship for every vehicle, by step
   service.announce_ready(run_topology(scenario));
 
   const auto ready = [&](const Channel& c) { return c.inputs.complete(c.next) && (!scenario.ship || ships.count(c.next)); };
   const auto sort_in = [&] {
     for (auto& s : states.pending())  // step −1 is the plant's trim point, for the atmosphere; no frame follows a touchdown
-      if (auto it = channels.find(s.vehicle()); it != channels.end() && s.step() >= 0 && !s.touchdown())
-        it->second.inputs.put(s.step(), s);
+      if (auto it = channels.find(s.vehicle()); it != channels.end() && s.step() >= 0) {
+        if (s.touchdown()) it->second.done = true;
+        else it->second.inputs.put(s.step(), s);
+      }
     for (auto& a : air.pending())
       if (auto it = channels.find(a.vehicle()); it != channels.end() && a.step() >= 0) it->second.inputs.put(a.step(), a);
     for (auto& s : ship.pending()) ships[s.step()] = s;
@@ -87,11 +93,13 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
         auto m = controls_message(id, s.step(), s.t(), out.u, name, in.engaged, out.mode);
         controls.write(m);
         ++c.next;
+        c.done = c.done || c.next > last_step;
       }
     }
     std::lock_guard<std::mutex> lock(service.participant().mutex());
     long oldest = std::numeric_limits<long>::max();
-    for (auto& [id, c] : channels) oldest = std::min(oldest, c.next);
+    for (auto& [id, c] : channels)  // the ship's states no running vehicle needs any more
+      if (!c.done) oldest = std::min(oldest, c.next);
     ships.erase(ships.begin(), ships.lower_bound(oldest));
   }
   return 0;

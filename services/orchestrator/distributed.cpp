@@ -133,10 +133,14 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const auto all_ready = [&] { return not_ready(topology.services()).empty() && own.matched(); };
 
   // 1. Every service ready (its endpoints matched to the topology's peers), and our own endpoints matched. Those
-  // started elsewhere have --connect-timeout to appear; then every service has 60 s.
+  // started elsewhere have --connect-timeout to appear; then every service has 60 s (240 s with trajopt's solves).
   const auto connect_deadline =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.connect_timeout));
-  auto ready_deadline = start + std::chrono::seconds(60);
+  // The autopilot is ready once trajopt has solved a runway vehicle's desired trajectory (≈ 5 s of CPU a vehicle,
+  // one after another): more time then, beyond the autopilot's own 180 s for an answer.
+  const bool solving = std::any_of(s.vehicles.begin(), s.vehicles.end(), [](const auto& v) { return v.anthropocentric; });
+  const std::chrono::seconds ready_limit(solving ? 240 : 60);
+  auto ready_deadline = start + ready_limit;
   bool appeared = elsewhere.empty();
   while (!all_ready()) {
     p.wait_until([&] { take(); return all_ready(); }, std::chrono::milliseconds(100));
@@ -145,7 +149,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     const std::vector<Role> absent = not_ready(elsewhere);
     if (!appeared && absent.empty()) {
       appeared = true;
-      ready_deadline = std::max(ready_deadline, Clock::now() + std::chrono::seconds(60));
+      ready_deadline = std::max(ready_deadline, Clock::now() + ready_limit);
     }
     if (!absent.empty() && Clock::now() > connect_deadline) {
       std::vector<std::string> hints;
@@ -161,7 +165,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
       std::string missing;
       for (Role r : not_ready(topology.services())) missing += " " + std::string(landsim::dds::role_name(r));
       if (!own.matched()) missing += " (the orchestrator: " + own.waiting_for() + ")";
-      return fail("services not ready within 60 s:" + missing);
+      return fail("services not ready within " + std::to_string(ready_limit.count()) + " s:" + missing);
     }
   }
   landsim::msg::RunConfig rc;

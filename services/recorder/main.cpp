@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
@@ -241,6 +242,11 @@ int main(int argc, char** argv) try {
         summary.write(m);
       }
     }
+    // The ship's states no vehicle will join any more (a touchdown state joins with the step before's).
+    long oldest = std::numeric_limits<long>::max();
+    for (auto& [id, r] : vehicles)
+      if (!r.finished) oldest = std::min(oldest, r.next - 1);
+    ships.erase(ships.begin(), ships.lower_bound(oldest));
     // The ship has reached the step of the last vehicle's end (it may run ahead inside the window).
     long last_end = 0;
     for (auto& [id, r] : vehicles)

@@ -21,6 +21,7 @@ add_dependencies(test_swap landsim-pilot landsim-cyclone-autopilot)  # the autop
 landsim_integration_test(test_without test_without.cpp)
 target_link_libraries(test_without PRIVATE landsim_dds)
 add_dependencies(test_interop landsim-cyclone-consumer)
+target_link_libraries(test_interop PRIVATE landsim_dds)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)
 target_link_libraries(test_trajopt PRIVATE landsim_trajopt_client landsim_guidance)

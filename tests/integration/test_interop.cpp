@@ -6,6 +6,7 @@
 #include <map>
 
 #include "harness.hpp"
+#include "landsim/dds/participant.hpp"
 
 using namespace harness;
 
@@ -13,8 +14,9 @@ namespace {
 
 std::string short_default(const std::string& dir, double seconds) { return scenario_copy(dir, "default.yaml", seconds); }
 
-// A domain for this test alone (the orchestrator's own picks start at 10).
-int test_domain() { return 231 - static_cast<int>(getpid() % 8); }
+// A domain for this test alone: reserved by the same lock as every run's (held while the test process lives), so no
+// parallel run or test can take it (an unlocked pick once ran into another run's stop grant).
+int test_domain() { return landsim::dds::reserve_domain(); }
 
 TEST(Interop, ACycloneDdsConsumerReadsWhatTheRecorderWrote) {
   const std::string dir = temp_dir();

@@ -58,7 +58,7 @@ std::vector<TakeoverOutcome> takeover_study(const Scenario& s, const std::vector
       o.variant = v.name;
       o.point = p.name;
       o.end = h.result.reason;
-      if (o.end == EndReason::kTouchdown) o.touchdown = evaluate_touchdown(in_landing_axes(s, v, h.result.last), s.tolerances);
+      if (o.end == EndReason::kTouchdown) o.touchdown = evaluate_touchdown(h.result.landing, s.tolerances);
       const auto first = std::find_if(h.samples.begin(), h.samples.end(), [](const Sample& x) { return x.pilot_engaged; });
       if (first != h.samples.end()) {
         o.took_over = true;
