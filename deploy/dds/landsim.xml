@@ -30,6 +30,13 @@
           <transport_id>landsim_udp_loopback</transport_id>
         </userTransports>
         <builtin>
+          <!-- liveness (docs/runtime.md "Liveness"): a participant that sends nothing for 1.5 s (stopped, hung,
+               crashed, unreachable) is dropped by every other; it announces itself every 100 ms when idle. Shorter
+               leases dropped live processes on a machine loaded 20 times over its cores. -->
+          <discovery_config>
+            <leaseDuration><sec>1</sec><nanosec>500000000</nanosec></leaseDuration>
+            <leaseAnnouncement><nanosec>100000000</nanosec></leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>

@@ -29,7 +29,7 @@ int main(int argc, char** argv) try {
     }
     batch.clear();
   }
-  return 0;
+  return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-atmosphere: {}", e.what());
   return 1;

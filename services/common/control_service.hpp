@@ -102,7 +102,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
       if (!c.done) oldest = std::min(oldest, c.next);
     ships.erase(ships.begin(), ships.lower_bound(oldest));
   }
-  return 0;
+  return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-{}: {}", sim::to_string(role.role), e.what());
   return 1;

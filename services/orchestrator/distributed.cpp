@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -32,6 +33,15 @@ struct Progress {
   bool ended = false;
 };
 
+// The run's id (RunConfig, every process's user data, the services' --run): the folder's name and a random part, so
+// that two runs never share one, even of one folder.
+std::string new_run_id(const std::string& out) {
+  std::random_device random;
+  char suffix[16];
+  std::snprintf(suffix, sizeof suffix, "%08x", static_cast<unsigned>(random()));
+  return (fs::path(out).filename().string() + "-").substr(0, 40) + suffix;
+}
+
 std::string join(const std::vector<std::string>& words, const std::string& separator) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : separator) + w;
@@ -47,25 +57,56 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const std::string option = o.attach ? "--attach" : "--without " + join(o.without, ",");
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
-  const std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string());
+  const std::string run_id = new_run_id(o.out);
+  const std::vector<Launch> services =
+      launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
   write_manifest(o.out, s, "distributed",
-                 {"domain " + std::to_string(domain), "services " + names(services, false, " "),
+                 {"domain " + std::to_string(domain), "run " + run_id, "services " + names(services, false, " "),
                   "started elsewhere " + elsewhere_line});
 
   landsim::dds::install_signal_handlers();
-  landsim::dds::Participant p(domain, "orchestrator");
+  landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id));
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Reader<landsim::msg::Summary> summaries(p);
-  const landsim::dds::Readiness own(p.endpoints(), Role::orchestrator, topology);
+  const landsim::dds::Readiness own(p.endpoints(), Role::orchestrator, topology, p.roster());
+
+  // Who came and who went (roster.hpp), under the lock: a member of the run that is gone stops it; a second
+  // claimant of a role is refused (its samples are dropped everywhere) and named; a second orchestrator is us when
+  // another run holds the domain.
+  std::string gone;
+  long culprit = 0;  // the pid of a member that stopped answering
+  const auto watch = [&] {
+    for (const landsim::dds::Notice& n : p.roster().take_notices()) {
+      if (n.kind == landsim::dds::Notice::Kind::duplicate && n.who.role == Role::orchestrator && p.roster().i_am_duplicate()) {
+        if (gone.empty()) gone = "domain " + std::to_string(domain) + " has a run already (its orchestrator " +
+                                 n.owner.describe() + ", run " + n.owner.run + "); choose another --domain";
+      } else if (n.kind == landsim::dds::Notice::Kind::gone) {
+        if (gone.empty()) gone = "service " + n.text();
+        if (n.how == landsim::dds::Departure::lease_expired && !culprit) culprit = n.who.pid;
+      } else {
+        std::cerr << "landsim: " << n.text() << std::endl;
+      }
+    }
+  };
 
   std::cout << "landsim: run " << s.file << " on DDS domain " << domain << ": starting " << names(services, false)
             << std::endl;
+  // With a --domain of one's own choosing, another run may hold it: a moment for discovery before anything starts.
+  if (o.domain >= 0) {
+    p.wait_until([&] { return p.roster().i_am_duplicate(); }, std::chrono::milliseconds(300));
+    std::lock_guard<std::mutex> lock(p.mutex());
+    watch();
+  }
+  if (!gone.empty()) {
+    std::cerr << "landsim: " << gone << "\n";
+    return 4;
+  }
   Processes children;
   for (const Launch& l : services)
     if (l.elsewhere)
@@ -84,6 +125,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
 
   // Everything that arrived, under the lock.
   const auto take = [&] {
+    watch();
     for (auto& e : events.pending()) {
       if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
       if (e.kind() == "recorded") recorded = true;
@@ -99,14 +141,21 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     ends.pending().clear();
     summaries.pending().clear();
   };
-  // A dead child stops the run (checked whenever the wait wakes, at least every 100 ms).
+  // A dead child, or a member of the run that is gone (stopped, hung, unreachable: its DDS lease of 1 s ran out, also
+  // one started elsewhere), stops the run (checked whenever the wait wakes, at least every 100 ms).
   const auto dead = [&] {
     if (auto c = children.reap()) {
       failure = "service '" + c->name + "' (pid " + std::to_string(c->pid) + ") " + Processes::describe(*c) +
                 "; see " + o.out + "/" + c->name + ".log";
       return true;
     }
-    return false;
+    {
+      std::lock_guard<std::mutex> lock(p.mutex());
+      watch();
+      failure = gone;
+    }
+    if (culprit) children.kill_now(static_cast<pid_t>(culprit));  // one of ours, stopped or hung: no grace helps
+    return !failure.empty();
   };
   const auto stop = [&](const std::string& reason) {
     landsim::msg::StepGrant g;
@@ -130,7 +179,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
       if (!ready.count(landsim::dds::role_name(r))) out.push_back(r);
     return out;
   };
-  const auto all_ready = [&] { return not_ready(topology.services()).empty() && own.matched(); };
+  const auto all_ready = [&] { return not_ready(topology.services()).empty() && own.matched(); };  // under the lock
 
   // 1. Every service ready (its endpoints matched to the topology's peers), and our own endpoints matched. Those
   // started elsewhere have --connect-timeout to appear; then every service has 60 s (240 s with trajopt's solves).
@@ -142,8 +191,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const std::chrono::seconds ready_limit(solving ? 240 : 60);
   auto ready_deadline = start + ready_limit;
   bool appeared = elsewhere.empty();
-  while (!all_ready()) {
-    p.wait_until([&] { take(); return all_ready(); }, std::chrono::milliseconds(100));
+  while (!p.wait_until([&] { take(); return all_ready(); }, std::chrono::milliseconds(100))) {
     if (dead()) return fail(failure);
     if (landsim::dds::stop_requested()) return fail("interrupted");
     const std::vector<Role> absent = not_ready(elsewhere);
@@ -163,13 +211,16 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     }
     if (Clock::now() > ready_deadline) {
       std::string missing;
-      for (Role r : not_ready(topology.services())) missing += " " + std::string(landsim::dds::role_name(r));
-      if (!own.matched()) missing += " (the orchestrator: " + own.waiting_for() + ")";
+      {
+        std::lock_guard<std::mutex> lock(p.mutex());
+        for (Role r : not_ready(topology.services())) missing += " " + std::string(landsim::dds::role_name(r));
+        if (!own.matched()) missing += " (the orchestrator: " + own.waiting_for() + ")";
+      }
       return fail("services not ready within " + std::to_string(ready_limit.count()) + " s:" + missing);
     }
   }
   landsim::msg::RunConfig rc;
-  rc.run_id(fs::path(o.out).filename().string().substr(0, 64));
+  rc.run_id(run_id);
   rc.scenario(scenario.substr(0, 512));
   rc.vehicles(static_cast<uint32_t>(s.vehicles.size()));
   rc.frame(s.frame);
@@ -181,6 +232,10 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const auto run_start = Clock::now();
   long granted = -1;
   auto next_report = run_start;
+  // A run that is alive but does not move (a service hung in its own loop, a lost sample) stops, naming where.
+  const std::chrono::seconds stall_limit(solving ? 240 : 30);
+  auto last_move = run_start;
+  long last_slowest = -2;
   const long last_step = std::lround(s.end_time / s.frame);
   while (true) {
     long slowest = last_step + 1;
@@ -195,6 +250,16 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
         }
     }
     if (all_ended) break;
+    if (slowest != last_slowest) last_slowest = slowest, last_move = Clock::now();
+    if (Clock::now() - last_move > stall_limit) {
+      std::ostringstream why;
+      why << "the run has not moved for " << stall_limit.count() << " s: ";
+      for (const auto& [id, pr] : progress)
+        if (!pr.ended && pr.step == slowest) why << "vehicle " << id << " is at step " << slowest << " ";
+      why << "(granted up to " << granted << "; every service is alive: one of them waits for a sample that never "
+          << "came, see the services' logs in " << o.out << ")";
+      return fail(why.str());
+    }
     long grant = slowest + o.window;
     if (o.realtime > 0) {
       const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();

@@ -39,12 +39,12 @@ std::string Launch::command_line() const {
 }
 
 std::vector<Launch> launches(const landsim::dds::Topology& run, const std::vector<Role>& elsewhere, int domain,
-                             const std::string& scenario, const std::string& out) {
+                             const std::string& scenario, const std::string& out, const std::string& run_id) {
   std::vector<Launch> all;
   for (Role role : run.services()) {
     const std::string name = landsim::dds::role_name(role);
     Launch l{role, std::find(elsewhere.begin(), elsewhere.end(), role) != elsewhere.end(), service_path(name),
-             {"--domain", std::to_string(domain), "--scenario", scenario, "--name", name}};
+             {"--domain", std::to_string(domain), "--scenario", scenario, "--name", name, "--run", run_id}};
     if (role == Role::recorder) l.args.insert(l.args.end(), {"--out", out});
     all.push_back(l);
   }

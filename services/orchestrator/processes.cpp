@@ -54,9 +54,21 @@ std::optional<Child> Processes::reap() {
   return std::nullopt;
 }
 
+void Processes::kill_now(pid_t pid) {
+  for (auto& c : children_)
+    if (c.running && c.pid == pid) {
+      kill(c.pid, SIGKILL);
+      waitpid(c.pid, &c.status, 0);
+      c.running = false;
+    }
+}
+
 void Processes::stop_all(double grace_seconds) {
   for (auto& c : children_)
-    if (c.running) kill(c.pid, SIGTERM);
+    if (c.running) {
+      kill(c.pid, SIGTERM);
+      kill(c.pid, SIGCONT);  // a stopped one (the run's culprit, maybe) takes its SIGTERM too, and leaves cleanly
+    }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_seconds);
   bool any = true;
   while (any && std::chrono::steady_clock::now() < deadline) {

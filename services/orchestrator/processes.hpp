@@ -25,6 +25,8 @@ class Processes {
              const std::string& log_file);
   // The first child found to have exited since the last call, if any (non-blocking).
   std::optional<Child> reap();
+  // SIGKILL to the child `pid` (one that stopped answering: no grace can help it), if it is ours; waits for it.
+  void kill_now(pid_t pid);
   // SIGTERM to every running child, then SIGKILL after grace; waits for all.
   void stop_all(double grace_seconds);
   const std::vector<Child>& children() const { return children_; }

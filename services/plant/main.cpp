@@ -153,7 +153,7 @@ int main(int argc, char** argv) try {
     }
   }
   service.wait([] { return false; });  // stay until the run stops: the samples must be acknowledged
-  return 0;
+  return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-plant: {}", e.what());
   return 1;

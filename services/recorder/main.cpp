@@ -260,7 +260,7 @@ int main(int argc, char** argv) try {
       announced = true;
     }
   }
-  return 0;
+  return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-recorder: {}", e.what());
   return 1;

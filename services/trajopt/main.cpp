@@ -32,6 +32,7 @@ struct Options {
   std::string configuration = "approach_flaps20";
   int workers = 2;
   std::string scenario;  // the run this process is part of, for desired_trajectory (empty: none, that kind is refused)
+  std::string run;       // its id (empty: the run of the domain's orchestrator)
 };
 
 Options parse_options(int argc, char** argv) {
@@ -45,6 +46,7 @@ Options parse_options(int argc, char** argv) {
   app.add_option("--workers", o.workers, "threads for the long requests")->check(CLI::Range(1, 64));
   app.add_option("--scenario", o.scenario, "the run's scenario: part of that run, its vehicles' desired_trajectory")
       ->check(CLI::ExistingFile);
+  app.add_option("--run", o.run, "the run id (default: the run of the domain's orchestrator)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,7 +67,7 @@ int main(int argc, char** argv) try {
       options.scenario.empty() ? std::nullopt : std::optional(sim::load_scenario(options.scenario));
   const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};
   landsim::dds::Service service({.domain = options.domain, .scenario = options.scenario, .name = options.name,
-                                 .out = {}, .vehicles = {}, .role = landsim::dds::Role::trajopt});
+                                 .out = {}, .vehicles = {}, .run = options.run, .role = landsim::dds::Role::trajopt});
   landsim::dds::Participant& participant = service.participant();
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
   landsim::dds::Writer<landsim::msg::OptimizationReply> replies(participant);
@@ -134,7 +136,7 @@ int main(int argc, char** argv) try {
     batch.clear();
   }
   spdlog::info("{}: stopping", options.name);
-  return 0;
+  return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-trajopt: {}", e.what());
   return 1;

@@ -21,7 +21,11 @@ int main(int argc, char** argv) {
   const std::string mode = argv[1];
   const int domain = std::stoi(argv[2]);
   landsim::dds::install_signal_handlers();
-  landsim::dds::Participant p(domain, mode);
+  // As the plant (ping: states) and an autopilot (pong: controls) of a run of their own: the roster takes what
+  // they write only from the roles that write it (libs/dds roster.hpp).
+  using landsim::dds::Role;
+  landsim::dds::Participant p(domain, landsim::dds::Member::me(mode == "pong" ? Role::autopilot : Role::plant, mode,
+                                                               "dds-ping"));
   if (mode == "pong") {
     landsim::dds::Reader<landsim::msg::VehicleState> in(p);
     landsim::dds::Writer<landsim::msg::Controls> out(p);

@@ -26,3 +26,6 @@ target_link_libraries(test_interop PRIVATE landsim_dds)
 landsim_integration_test(test_trajopt test_trajopt.cpp)
 target_link_libraries(test_trajopt PRIVATE landsim_trajopt_client landsim_guidance)
 add_dependencies(test_trajopt landsim-trajopt)
+# Trustworthy runs (issue 12): liveness, the orchestrator's end, intruders on a run's domain.
+landsim_integration_test(test_liveness test_liveness.cpp)
+target_link_libraries(test_liveness PRIVATE landsim_dds)

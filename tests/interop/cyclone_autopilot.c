@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "events.h"
 #include "lockstep.h"
@@ -90,7 +91,17 @@ int main(int argc, char** argv) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
 
-  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
+  /* Who we are, in the participant's user data (libs/dds member.hpp): the run takes controls only from the owner
+   * of a role that writes them (docs/topic-contract.md "Ownership and liveness"). */
+  char who[256];
+  char host[64] = "";
+  gethostname(host, sizeof host - 1);
+  snprintf(who, sizeof who, "landsim/1;role=autopilot;name=cyclone-autopilot;run=;host=%s;pid=%ld;since=%lld;vehicles=",
+           host, (long)getpid(), (long long)dds_time());
+  dds_qos_t* participant_qos = dds_create_qos();
+  dds_qset_userdata(participant_qos, who, strlen(who));
+  const dds_entity_t participant = dds_create_participant(domain, participant_qos, NULL);
+  dds_delete_qos(participant_qos);
   if (participant < 0) {
     fprintf(stderr, "dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;

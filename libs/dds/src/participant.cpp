@@ -1,6 +1,8 @@
 #include "landsim/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -40,7 +42,8 @@ int reserve_domain() {
   for (int i = 0; i < 220; ++i) {
     const int d = 10 + (getpid() + i) % 220;
     const std::string lock = "/tmp/landsim-domain-" + std::to_string(d) + ".lock";
-    const int fd = open(lock.c_str(), O_CREAT | O_RDWR, 0666);
+    // Not inherited by the services the orchestrator starts: the lock goes with the process that took it.
+    const int fd = open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
     if (fd < 0) continue;
     if (flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // held (fd kept open) until this process exits
     close(fd);
@@ -48,7 +51,43 @@ int reserve_domain() {
   throw std::runtime_error("no free DDS domain id (every lock /tmp/landsim-domain-*.lock is held)");
 }
 
-Participant::Participant(int domain, const std::string& name) : name_(name), domain_(domain) {
+ParticipantId participant_id(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
+  ParticipantId id;
+  std::copy(std::begin(prefix.value), std::end(prefix.value), id.begin());
+  return id;
+}
+
+// Discovery of the domain's participants, into the roster (DISCOVERED: its user data tells who it is; REMOVED: it
+// left; DROPPED: its lease ran out).
+class Participant::Listener : public fdds::DomainParticipantListener {
+ public:
+  explicit Listener(Participant& p) : p_(p) {}
+  void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const ParticipantId id = participant_id(info.info.m_guid.guidPrefix);
+    {
+      std::lock_guard<std::mutex> lock(p_.mutex());
+      switch (info.status) {
+        case Status::DISCOVERED_PARTICIPANT:
+        case Status::CHANGED_QOS_PARTICIPANT:
+          p_.arrived(id, member_of(info.info.m_userData.data_vec()));
+          break;
+        case Status::REMOVED_PARTICIPANT: p_.departed(id, Departure::left); break;
+        case Status::DROPPED_PARTICIPANT: p_.departed(id, Departure::lease_expired); break;
+        default: break;
+      }
+    }
+    p_.notify();
+  }
+
+ private:
+  Participant& p_;
+};
+
+Participant::Participant(int domain, const std::string& name) : Participant(domain, Member::me(std::nullopt, name, "")) {}
+
+Participant::Participant(int domain, const Member& me)
+    : name_(me.name), domain_(domain), roster_(me), listener_(std::make_unique<Listener>(*this)) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   static std::once_flag loaded;
   std::call_once(loaded, [&] {
@@ -56,16 +95,42 @@ Participant::Participant(int domain, const std::string& name) : name_(name), dom
       throw std::runtime_error("cannot load the DDS profile '" + profile_file() + "'");
   });
   // Only the project's loopback profile: a participant never falls back on the vendor's default transports.
-  participant_ = factory->create_participant_with_profile(domain, "landsim");
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("landsim", qos) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("no participant profile 'landsim' in " + profile_file());
+  qos.name(me.name.substr(0, 200));
+  qos.user_data().data_vec(user_data(me));
+  participant_ = factory->create_participant(domain, qos, listener_.get(), fdds::StatusMask::none());
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
                              " with profile 'landsim' of " + profile_file());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    roster_.set_self(participant_id(participant_->guid().guidPrefix));
+  }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher/subscriber");
 }
 
+void Participant::arrived(const ParticipantId& id, const std::optional<Member>& member) {
+  roster_.arrived(id, member);
+  for (const Endpoint* e : endpoints_) const_cast<Endpoint*>(e)->release(id);
+  dispatch();
+}
+
+void Participant::departed(const ParticipantId& id, Departure how) {
+  roster_.departed(id, how);
+  dispatch();
+}
+
+void Participant::dispatch() {
+  if (!watcher_) return;
+  for (const Notice& n : roster_.take_notices()) watcher_(n);
+}
+
 Participant::~Participant() {
+  participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

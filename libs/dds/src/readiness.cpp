@@ -20,7 +20,8 @@ std::string mismatch(Role role, const std::string& what) {
 
 }  // namespace
 
-Readiness::Readiness(const std::vector<const Endpoint*>& endpoints, Role role, const Topology& run) {
+Readiness::Readiness(const std::vector<const Endpoint*>& endpoints, Role role, const Topology& run, const Roster& roster)
+    : roster_(roster) {
   for (const Endpoint* e : endpoints) {
     if (!Topology::in_table(role, e->direction(), e->topic()))
       throw std::logic_error(mismatch(role, std::string("it ") + direction_name(e->direction()) + " " + e->topic() +
@@ -36,20 +37,26 @@ Readiness::Readiness(const std::vector<const Endpoint*>& endpoints, Role role, c
                                                   (d == Direction::write ? "writer" : "reader") + " of it"));
 }
 
+std::vector<Role> Readiness::missing(const Need& n) const {
+  const std::vector<ParticipantId> ids = n.endpoint->matched_participants();
+  std::vector<Role> out;
+  for (Role peer : n.peers)
+    if (std::none_of(ids.begin(), ids.end(), [&](const ParticipantId& id) { return roster_.owns(id, peer); }))
+      out.push_back(peer);
+  return out;
+}
+
 bool Readiness::matched() const {
-  return std::all_of(needs_.begin(), needs_.end(), [](const Need& n) {
-    return n.endpoint->matched() >= static_cast<int>(n.peers.size());
-  });
+  return std::all_of(needs_.begin(), needs_.end(), [&](const Need& n) { return missing(n).empty(); });
 }
 
 std::string Readiness::waiting_for() const {
   std::string out;
   for (const Need& n : needs_) {
-    const int have = n.endpoint->matched(), need = static_cast<int>(n.peers.size());
-    if (have >= need) continue;
-    out += (out.empty() ? "" : "; ") + std::string(n.endpoint->topic()) + ": " + std::to_string(have) + " of " +
-           std::to_string(need) + (n.endpoint->direction() == Direction::write ? " readers (" : " writers (") +
-           names(n.peers) + ")";
+    const std::vector<Role> absent = missing(n);
+    if (absent.empty()) continue;
+    out += (out.empty() ? "" : "; ") + std::string(n.endpoint->topic()) + ": no " +
+           (n.endpoint->direction() == Direction::write ? "reader" : "writer") + " of " + names(absent) + " yet";
   }
   return out;
 }

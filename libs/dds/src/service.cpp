@@ -18,6 +18,7 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
   app.add_option("--name", o.name, "name in events and messages");
   app.add_option("--out", o.out, "the run folder");
   app.add_option("--vehicles", o.vehicles, "vehicle ids served by this process, comma-separated (default: all)");
+  app.add_option("--run", o.run, "the run id (default: the run of the domain's orchestrator)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,8 +28,30 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
 }
 
 Service::Service(const ServiceOptions& options)
-    : options_(options), participant_(options.domain, options.name), grants_(participant_), events_(participant_) {
+    : options_(options),
+      participant_(options.domain, Member::me(options.role, options.name, options.run, options.vehicles)),
+      grants_(participant_),
+      events_(participant_) {
   install_signal_handlers();
+  std::lock_guard<std::mutex> lock(participant_.mutex());
+  participant_.watch([this](const Notice& n) { on_notice(n); });
+}
+
+void Service::on_notice(const Notice& n) {
+  const auto leave = [&](int code, const std::string& why) {
+    if (stop_ || exit_code_) return;  // the run has ended (a stop grant), or we leave already
+    std::cerr << options_.name << ": " << why << "; leaving" << std::endl;
+    stop_reason_ = why;
+    exit_code_ = code;
+    request_stop();
+  };
+  const bool me = n.who.pid == participant_.roster().me().pid && n.who.since == participant_.roster().me().since;
+  if (n.kind == Notice::Kind::duplicate && me)
+    leave(6, "another process owns this role in the run: " + n.owner.describe());
+  else if (n.kind == Notice::Kind::gone && n.who.role == Role::orchestrator)
+    leave(5, "the run's orchestrator is gone: " + n.text());
+  else
+    std::cerr << options_.name << ": " << n.text() << std::endl;
 }
 
 void Service::event(unsigned vehicle, long long step, double t, const std::string& kind, const std::string& text) {
@@ -43,14 +66,16 @@ void Service::event(unsigned vehicle, long long step, double t, const std::strin
 }
 
 void Service::announce_ready(const Topology& run) {
-  const Readiness readiness(participant_.endpoints(), options_.role, run);
+  const Readiness readiness(participant_.endpoints(), options_.role, run, participant_.roster());
   const auto matched = [&] {
     take_grants();
     return stopping() || readiness.matched();
   };
-  while (!participant_.wait_until(matched, std::chrono::seconds(10)) && !stopping())
+  while (!participant_.wait_until(matched, std::chrono::seconds(10)) && !stopping()) {
+    std::lock_guard<std::mutex> lock(participant_.mutex());
     std::cerr << options_.name << ": waiting for the run's other services on domain " << options_.domain << ": "
               << readiness.waiting_for() << std::endl;
+  }
   if (stopping()) return;
   event(0, -1, 0.0, "ready", role_name(options_.role));
 }

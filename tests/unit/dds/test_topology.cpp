@@ -108,29 +108,49 @@ TEST(Topology, TheDocsTableIsTheTableInCode) {
   EXPECT_EQ(rows.size(), every_run.roles().size());
 }
 
-// An endpoint as the readiness check sees it.
+// An endpoint as the readiness check sees it: the participants it has matched.
 struct FakeEndpoint : landsim::dds::Endpoint {
   FakeEndpoint(const char* t, Direction d) : topic_(t), direction_(d) {}
   const char* topic() const override { return topic_; }
   Direction direction() const override { return direction_; }
-  int matched() const override { return matched_; }
+  int matched() const override { return static_cast<int>(ids_.size()); }
+  std::vector<landsim::dds::ParticipantId> matched_participants() const override { return ids_; }
   const char* topic_;
   Direction direction_;
-  int matched_ = 0;
+  std::vector<landsim::dds::ParticipantId> ids_;
 };
 
-TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedItsPeers) {
+landsim::dds::ParticipantId id(std::uint8_t n) { return {n}; }
+
+landsim::dds::Member member(Role role, long pid, const std::string& run = "run-1") {
+  landsim::dds::Member m;
+  m.role = role;
+  m.name = landsim::dds::role_name(role);
+  m.run = run;
+  m.pid = pid;
+  m.since = pid;  // older: a lower pid here
+  return m;
+}
+
+TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedTheOwnersOfItsPeerRoles) {
+  landsim::dds::Roster roster(member(Role::atmosphere, 10));
+  roster.arrived(id(1), member(Role::plant, 11));
+  roster.arrived(id(2), member(Role::autopilot, 12));
+  roster.arrived(id(3), member(Role::recorder, 13));
+  roster.arrived(id(4), member(Role::orchestrator, 1));
+  roster.arrived(id(5), std::nullopt);                    // a consumer of another vendor
+  roster.arrived(id(6), member(Role::recorder, 14));      // a second recorder: refused
   FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
       grant("landsim/step_grant", R);
-  const landsim::dds::Readiness atmosphere({&air, &event, &state, &grant}, Role::atmosphere, Topology());
+  const landsim::dds::Readiness atmosphere({&air, &event, &state, &grant}, Role::atmosphere, Topology(), roster);
   EXPECT_FALSE(atmosphere.matched());
-  air.matched_ = 2;
-  event.matched_ = 2;
-  state.matched_ = 1;
-  grant.matched_ = 1;
+  air.ids_ = {id(1), id(2), id(5), id(6)};  // four readers, and no recorder of the run among them
+  event.ids_ = {id(4), id(3)};
+  state.ids_ = {id(1)};
+  grant.ids_ = {id(4)};
   EXPECT_FALSE(atmosphere.matched());
-  EXPECT_EQ(atmosphere.waiting_for(), "landsim/air_data: 2 of 3 readers (plant, autopilot, recorder)");
-  air.matched_ = 3;
+  EXPECT_EQ(atmosphere.waiting_for(), "landsim/air_data: no reader of recorder yet");
+  air.ids_.push_back(id(3));
   EXPECT_TRUE(atmosphere.matched());
   EXPECT_EQ(atmosphere.waiting_for(), "");
 }
@@ -138,9 +158,10 @@ TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedItsPeers) {
 TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {
   FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
       grant("landsim/step_grant", R), controls("landsim/controls", W);
-  const auto message = [](const std::vector<const landsim::dds::Endpoint*>& endpoints, Role role, const Topology& run) {
+  const landsim::dds::Roster roster(member(Role::atmosphere, 10));
+  const auto message = [&](const std::vector<const landsim::dds::Endpoint*>& endpoints, Role role, const Topology& run) {
     try {
-      landsim::dds::Readiness r(endpoints, role, run);
+      landsim::dds::Readiness r(endpoints, role, run, roster);
     } catch (const std::logic_error& e) {
       return std::string(e.what());
     }

@@ -1,7 +1,9 @@
 #pragma once
 // Typed writers and readers of the run's topics, with the QoS of their profile in deploy/dds/landsim.xml.
 // A reader takes every arriving sample into a queue guarded by the participant's lock and wakes the
-// participant's waiters; a service moves the samples out inside its wait predicate (which holds the lock).
+// participant's waiters; a service moves the samples out inside its wait predicate (which holds the lock). A
+// reader takes only the run's samples (roster.hpp): one from a participant not discovered yet waits until the
+// roster knows who wrote it; one from a writer the roster refuses is dropped, and a notice names the writer.
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -13,12 +15,35 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
 #include "landsim/dds/participant.hpp"
 
 namespace landsim::dds {
+
+// The participants at the other end of an endpoint's matches (the participant's lock guards it).
+class MatchedParticipants {
+ public:
+  void update(const eprosima::fastdds::dds::InstanceHandle_t& handle, int change) {
+    eprosima::fastrtps::rtps::GUID_t guid;
+    eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
+    ParticipantId id;
+    std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), id.begin());
+    if (change > 0) ++count_[id];
+    else if (change < 0 && count_.count(id) && --count_[id] <= 0) count_.erase(id);
+  }
+  std::vector<ParticipantId> ids() const {
+    std::vector<ParticipantId> out;
+    for (const auto& [id, n] : count_) out.push_back(id);
+    return out;
+  }
+
+ private:
+  std::map<ParticipantId, int> count_;
+};
 
 template <class T>
 class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoint {
@@ -55,9 +80,14 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
   const char* topic() const override { return Topic<T>::name; }
   Direction direction() const override { return Direction::write; }
   int matched() const override { return matched_.load(); }
+  std::vector<ParticipantId> matched_participants() const override { return peers_.ids(); }
 
   void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    {
+      std::lock_guard<std::mutex> lock(p_.mutex());
+      peers_.update(s.last_subscription_handle, s.current_count_change);
+    }
     matched_.store(s.current_count);
     p_.notify();
   }
@@ -66,6 +96,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
   Participant& p_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
+  MatchedParticipants peers_;
 };
 
 template <class T>
@@ -95,18 +126,36 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   // Writers whose liveliness lease ran out (a process that stopped without leaving).
   int not_alive() const { return not_alive_.load(); }
 
+  std::vector<ParticipantId> matched_participants() const override { return peers_.ids(); }
+  // Samples refused (a writer that is not the owner of a role that writes the topic).
+  long refused() const { return refused_.load(); }
+
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     {
       std::lock_guard<std::mutex> lock(p_.mutex());
-      while (r->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) pending_.push_back(sample);
+      while (r->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        ParticipantId id;
+        const auto& prefix = info.sample_identity.writer_guid().guidPrefix;
+        std::copy(std::begin(prefix.value), std::end(prefix.value), id.begin());
+        take(id, sample);
+      }
     }
     p_.notify();
   }
+  void release(const ParticipantId&) override {
+    std::deque<std::pair<ParticipantId, T>> kept;
+    kept.swap(kept_);
+    for (auto& [writer, sample] : kept) take(writer, sample);
+  }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    {
+      std::lock_guard<std::mutex> lock(p_.mutex());
+      peers_.update(s.last_publication_handle, s.current_count_change);
+    }
     matched_.store(s.current_count);
     p_.notify();
   }
@@ -123,8 +172,24 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
  private:
   Participant& p_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  // With the lock held: into pending(), kept until the roster knows the writer, or refused.
+  void take(const ParticipantId& writer, const T& sample) {
+    switch (p_.roster().writer(writer, Topic<T>::name)) {
+      case Verdict::accepted: pending_.push_back(sample); break;
+      case Verdict::unknown: kept_.emplace_back(writer, sample); break;
+      case Verdict::refused:
+        ++refused_;
+        p_.roster().refused(writer, Topic<T>::name);
+        p_.dispatch();
+        break;
+    }
+  }
+
   std::deque<T> pending_;
+  std::deque<std::pair<ParticipantId, T>> kept_;  // from participants not discovered yet
   std::atomic<int> matched_{0}, lost_{0}, not_alive_{0};
+  std::atomic<long> refused_{0};
+  MatchedParticipants peers_;
 };
 
 }  // namespace landsim::dds

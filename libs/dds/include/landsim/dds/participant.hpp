@@ -1,7 +1,9 @@
 #pragma once
 // The one service runtime (DESIGN libs/dds): a participant on the run's domain from the project's XML profile
 // (loopback only), its topics, and one condition every endpoint signals when something arrives, so a service
-// waits without spinning. SIGINT/SIGTERM end the wait cleanly.
+// waits without spinning. SIGINT/SIGTERM end the wait cleanly. The participant tells who it is in its user data
+// (member.hpp) and keeps the roster of the domain from discovery (roster.hpp): its readers take only the run's
+// samples.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -12,11 +14,14 @@
 #include <condition_variable>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "landsim/dds/endpoint.hpp"
+#include "landsim/dds/member.hpp"
+#include "landsim/dds/roster.hpp"
 #include "landsim/dds/topics.hpp"
 
 namespace landsim::dds {
@@ -36,6 +41,9 @@ int reserve_domain();
 
 class Participant {
  public:
+  // A process of a run (or a tool: a Member without a role).
+  Participant(int domain, const Member& me);
+  // A tool's participant: no role, no run (it reads; what it writes on the run's topics is refused).
   Participant(int domain, const std::string& name);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -63,11 +71,24 @@ class Participant {
   void detach(const Endpoint* e);
   const std::vector<const Endpoint*>& endpoints() const { return endpoints_; }
 
+  // Who is on the domain; only with the lock held.
+  Roster& roster() { return roster_; }
+  // Discovery's news (participant.cpp's listener), with the lock held.
+  void arrived(const ParticipantId& id, const std::optional<Member>& member);
+  void departed(const ParticipantId& id, Departure how);
+  // Hands the roster's notices to the watcher, when there is one (else they wait for roster().take_notices()).
+  void dispatch();
+  void watch(std::function<void(const Notice&)> watcher) { watcher_ = std::move(watcher); }
+
  private:
   eprosima::fastdds::dds::Topic* topic_for(const char* name,
                                            const std::function<eprosima::fastdds::dds::TopicDataType*()>& make);
+  class Listener;
   std::string name_;
   int domain_;
+  Roster roster_;
+  std::unique_ptr<Listener> listener_;
+  std::function<void(const Notice&)> watcher_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

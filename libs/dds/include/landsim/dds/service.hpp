@@ -2,7 +2,9 @@
 // What every service of a run shares (DESIGN "Processes"): its command line (domain, scenario, name), the
 // participant, the orchestrator's step grants and stop, events, and the start-up handshake: a service
 // announces "ready" once its endpoints have matched the peers the run's topology gives them (readiness.hpp),
-// and the orchestrator grants the first step only when every service is ready.
+// and the orchestrator grants the first step only when every service is ready. A service leaves when the run's
+// orchestrator is gone (its DDS lease ran out or it left without a stop: docs/runtime.md "Liveness"), and stands
+// down when it finds itself a second claimant of its role; exit_code() then says so.
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -19,10 +21,11 @@ struct ServiceOptions {
   std::string name;      // the process's name in events and messages
   std::string out;       // the run folder (for the services that write files)
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
+  std::string run;       // the run id (empty: the run of the domain's orchestrator)
   Role role = Role::plant;  // what the process is in the run's topology
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2]; exits with a usage message on bad
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID]; exits with a usage message on bad
 // arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
@@ -47,9 +50,12 @@ class Service {
   long long granted() const { return step_max_; }
   bool stopping() const { return stop_ || stop_requested(); }
   const std::string& stop_reason() const { return stop_reason_; }
+  // 0, or why the service left on its own: 5 its orchestrator is gone, 6 another process owns its role.
+  int exit_code() const { return exit_code_; }
 
  private:
   void take_grants();
+  void on_notice(const Notice& n);  // with the participant's lock held
   ServiceOptions options_;
   Participant participant_;
   Reader<landsim::msg::StepGrant> grants_;
@@ -57,6 +63,7 @@ class Service {
   long long step_max_ = -1;
   bool stop_ = false;
   std::string stop_reason_;
+  int exit_code_ = 0;
 };
 
 }  // namespace landsim::dds
