@@ -84,8 +84,13 @@ TEST(Without, AnAtmosphereStartedByHandFromThePrintedLineGivesTheOrdinaryRun) {
                           dir + "/landsim.txt");
   const std::vector<std::string> command = printed_command(landsim, "start one with:\n  ", 20.0);
   ASSERT_FALSE(command.empty()) << landsim.output();
-  const std::vector<std::string> expected{bin("landsim-atmosphere"), "--domain", std::to_string(domain),
-                                          "--scenario", file, "--name", "atmosphere"};
+  // The run's id comes last (docs/topic-contract.md "Ownership and liveness"): the manifest's.
+  const std::string manifest = read_file(dir + "/without/manifest.txt");
+  const auto at = manifest.find("\nrun ");
+  ASSERT_NE(at, std::string::npos) << manifest;
+  const std::string run_id = manifest.substr(at + 5, manifest.find('\n', at + 1) - at - 5);
+  const std::vector<std::string> expected{bin("landsim-atmosphere"), "--domain", std::to_string(domain), "--scenario",
+                                          file, "--name", "atmosphere", "--run", run_id};
   ASSERT_EQ(command, expected) << landsim.output();
   Process atmosphere = start(command, dir + "/atmosphere.txt");
   ASSERT_EQ(landsim.wait_for(60.0), 0) << landsim.output() << atmosphere.output();
