@@ -19,12 +19,13 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# --force: a second `make demo` replaces the first one's run folder (docs/runtime.md "The run folder").
 demo: build
-	$(BUILD)/bin/landsim run $(SCENARIO) --out $(OUT)
+	$(BUILD)/bin/landsim run $(SCENARIO) --out $(OUT) --force
 
 # The landing on the moving deck (docs/ship-landing.md): three variants, the ship service, about 75 s.
 demo-ship: build
-	$(BUILD)/bin/landsim run deploy/scenarios/ship_landing.yaml --out runs/ship_landing
+	$(BUILD)/bin/landsim run deploy/scenarios/ship_landing.yaml --out runs/ship_landing --force
 
 bench: build
 	$(BUILD)/tests/bench/bench_plant
@@ -39,18 +40,18 @@ clean:
 # The plots of docs/validation-airframe.md and docs/atmosphere.md, from fresh runs.
 LANDSIM := $(BUILD)/bin/landsim
 docs-plots: build
-	$(LANDSIM) run --in-process deploy/scenarios/default.yaml --out $(BUILD)/docs-runs/default
-	$(LANDSIM) run --in-process deploy/scenarios/h1.yaml --out $(BUILD)/docs-runs/h1
-	-$(LANDSIM) run --in-process deploy/scenarios/h1_seed_elevator.yaml --out $(BUILD)/docs-runs/h1_seed
-	$(LANDSIM) run --in-process deploy/scenarios/turbulence.yaml --out $(BUILD)/docs-runs/turbulence
+	$(LANDSIM) run --in-process deploy/scenarios/default.yaml --out $(BUILD)/docs-runs/default --force
+	$(LANDSIM) run --in-process deploy/scenarios/h1.yaml --out $(BUILD)/docs-runs/h1 --force
+	-$(LANDSIM) run --in-process deploy/scenarios/h1_seed_elevator.yaml --out $(BUILD)/docs-runs/h1_seed --force
+	$(LANDSIM) run --in-process deploy/scenarios/turbulence.yaml --out $(BUILD)/docs-runs/turbulence --force
 	$(LANDSIM) trim deploy/aircraft/b747-100.yaml --config approach_flaps20 --airspeed 85.0735 \
 	  --modes-csv $(BUILD)/docs-runs/modes_condition2.csv
 	$(LANDSIM) design deploy/aircraft/b747-100.yaml --config approach_flaps20 --airspeed 85.0735 \
 	  --responses-csv $(BUILD)/docs-runs/design_responses.csv
 	$(PYTHON) docs/tools/plot_autopilot_design.py --responses $(BUILD)/docs-runs/design_responses.csv \
 	  --out docs/img/autopilot-design-steps.png
-	$(LANDSIM) run --in-process deploy/scenarios/autoland.yaml --out $(BUILD)/docs-runs/autoland
-	$(LANDSIM) run --in-process deploy/scenarios/autoland_turbulence.yaml --out $(BUILD)/docs-runs/autoland_turbulence
+	$(LANDSIM) run --in-process deploy/scenarios/autoland.yaml --out $(BUILD)/docs-runs/autoland --force
+	$(LANDSIM) run --in-process deploy/scenarios/autoland_turbulence.yaml --out $(BUILD)/docs-runs/autoland_turbulence --force
 	$(PYTHON) docs/tools/plot_autoland.py --runs calm=$(BUILD)/docs-runs/autoland \
 	  turbulence=$(BUILD)/docs-runs/autoland_turbulence --out docs/img/autoland.png
 	rm -f $(BUILD)/docs-runs/captures.csv

@@ -40,7 +40,10 @@
       </rtps>
     </participant>
 
-    <!-- Lockstep data (states, controls, air data, ship): reliable, every sample kept until acknowledged. -->
+    <!-- Lockstep data (states, controls, air data, ship): reliable, every sample kept until acknowledged. No data
+         sharing: Fast DDS's automatic data sharing gave each writer of a plain type (ShipState, AirData) a pool of
+         max_samples slots in /dev/shm that every reader maps and walks through, one slot a sample — the recorder's
+         resident memory grew 40 MB over a 1200 s run, the ship's was 130 MB (docs/runtime.md). -->
     <data_writer profile_name="step">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -50,6 +53,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>5</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
     </data_writer>
@@ -62,6 +66,7 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
 

@@ -5,7 +5,7 @@ target_include_directories(landsim_scenario PUBLIC include)
 target_link_libraries(landsim_scenario PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship
                                        PRIVATE yaml-cpp)
 # … the simulation: the control sources, the arbitration, the frame, the runner, recording, touchdown evaluation …
-add_library(landsim_simulation src/runner.cpp src/csv_writer.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
+add_library(landsim_simulation src/runner.cpp src/csv_writer.cpp src/output_file.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
                                src/deck_landing.cpp src/control_inputs.cpp src/automatic_controls.cpp
                                src/pilot_controls.cpp src/arbiter.cpp src/vehicle_frame.cpp src/vehicle_recording.cpp)
 target_link_libraries(landsim_simulation PUBLIC landsim_scenario)

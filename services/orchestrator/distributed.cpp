@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <spdlog/spdlog.h>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -81,12 +82,14 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   std::map<unsigned, landsim::msg::Summary> summary;
   bool recorded = false;
   std::string failure;
+  std::string write_failed, failed_writer;  // a "write_failed" event: the file and the reason, and its service
 
   // Everything that arrived, under the lock.
   const auto take = [&] {
     for (auto& e : events.pending()) {
       if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
       if (e.kind() == "recorded") recorded = true;
+      if (e.kind() == "write_failed") write_failed = e.text().to_string(), failed_writer = e.source().to_string();
       if (e.kind() == "diverged" && !o.quiet) spdlog::warn("{}", e.text());
     }
     for (auto& m : states.pending())
@@ -99,14 +102,18 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     ends.pending().clear();
     summaries.pending().clear();
   };
-  // A dead child stops the run (checked whenever the wait wakes, at least every 100 ms).
+  // A dead child, or a service that could not write a file, stops the run (checked whenever the wait wakes, at
+  // least every 100 ms).
   const auto dead = [&] {
     if (auto c = children.reap()) {
+      if (WIFEXITED(c->status))  // it left on an error of its own: its last event, if any, names it
+        p.wait_until([&] { take(); return !write_failed.empty(); }, std::chrono::milliseconds(500));
       failure = "service '" + c->name + "' (pid " + std::to_string(c->pid) + ") " + Processes::describe(*c) +
-                "; see " + o.out + "/" + c->name + ".log";
+                (write_failed.empty() ? "" : ": " + write_failed) + "; see " + o.out + "/" + c->name + ".log";
       return true;
     }
-    return false;
+    if (!write_failed.empty()) failure = "service '" + failed_writer + "': " + write_failed;
+    return !write_failed.empty();
   };
   const auto stop = [&](const std::string& reason) {
     landsim::msg::StepGrant g;

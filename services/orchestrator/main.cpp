@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +58,7 @@ int run_in_process(const sim::Scenario& s, const std::string& out) {
     }
   };
   const sim::RunResult r = sim::run_in_process(s, sink, sim::desired_trajectory_solver(s));
+  for (auto& [id, w] : csv) w->close();  // every row on the disk (checked) before the summary
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   orchestrator::write_summary(out, s, r, wall);
   std::cout << "run " << file << " -> " << out << " (in-process)\n" << orchestrator::summary_table(s, r);
@@ -108,6 +110,8 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "run a scenario and write a run folder");
   run_cmd->add_option("scenario", file, "scenario YAML")->required();
   run_cmd->add_option("--out", out, "run folder (default runs/<scenario name>)");
+  bool force = false;
+  run_cmd->add_flag("--force", force, "run into a folder that holds another run, removing that run's files first");
   auto* trim_cmd = app.add_subcommand("trim", "trim an aircraft and print its modes");
   trim_cmd->add_option("aircraft", aircraft, "aircraft YAML")->required();
   trim_cmd->add_option("--config", config, "configuration name");
@@ -164,6 +168,10 @@ int main(int argc, char** argv) {
     if (*run_cmd) {
       const sim::Scenario s = sim::load_scenario(file);  // everything checked before anything starts
       if (out.empty()) out = "runs/" + std::filesystem::path(file).stem().string();
+      const auto& w = dist.without;  // the recorder started elsewhere has written its CSV files already
+      const bool recorder_elsewhere =
+          !in_process && (dist.attach || std::find(w.begin(), w.end(), "recorder") != w.end());
+      orchestrator::prepare_run_folder(out, force, recorder_elsewhere);
       if (in_process) return run_in_process(s, out);
       dist.out = out;
       return orchestrator::run_distributed(s, dist);

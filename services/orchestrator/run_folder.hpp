@@ -1,12 +1,17 @@
 #pragma once
-// A run folder (DESIGN "Runs"): manifest (scenario and aircraft copies, version, mode), one CSV per vehicle,
-// summary.json, and the per-vehicle summary table printed at the end.
+// A run folder (DESIGN "Runs"; docs/runtime.md "The run folder"): manifest (scenario and aircraft copies, version,
+// mode), one CSV per vehicle, summary.json — written last and atomically, so a summary present means the run
+// finished — and the per-vehicle summary table printed at the end. Every write is checked (sim::WriteError).
 #include <string>
 #include <vector>
 
 #include "landsim/sim/runner.hpp"
 
 namespace landsim::orchestrator {
+
+// Before anything starts: a folder that holds another run's files is refused (UsageError, exit 2) unless `force`,
+// which removes them. With the recorder started elsewhere the CSV files are its, of this run, and stay.
+void prepare_run_folder(const std::string& dir, bool force, bool recorder_elsewhere);
 
 // `lines`: what the mode adds ("domain 57", the services started and those started elsewhere).
 void write_manifest(const std::string& dir, const sim::Scenario& s, const std::string& mode,

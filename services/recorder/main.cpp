@@ -3,7 +3,9 @@
 // in-process runner writes — and its Summary at the end.
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -24,26 +26,23 @@ namespace {
 
 // A raw topic file: one line per sample. Lines collect in a buffer far larger than what arrives between two
 // flushes, and are flushed after each batch: only whole lines reach the file, so a run that dies keeps every
-// complete line, without a system call a line.
+// complete line, without a system call a line. Every write is checked (sim::OutputFile throws sim::WriteError).
 class RawCsv {
  public:
-  RawCsv(const std::string& path, const std::string& header) : f_(std::fopen(path.c_str(), "w")), buffer_(4 << 20) {
-    if (!f_) throw std::runtime_error("cannot create " + path);
-    std::setvbuf(f_, buffer_.data(), _IOFBF, buffer_.size());
-    std::fprintf(f_, "%s\n", header.c_str());
-    flush();
+  RawCsv(const std::string& path, const std::string& header) : f_(path) {
+    f_.put(header + "\n");
+    f_.flush();
   }
-  ~RawCsv() { std::fclose(f_); }
   template <class... A>
   void line(const char* fmt, A... a) {
-    std::fprintf(f_, fmt, a...);
-    std::fputc('\n', f_);
+    f_.print(fmt, a...);
+    f_.put('\n');
   }
-  void flush() { std::fflush(f_); }
+  void flush() { f_.flush(); }
+  void close() { f_.close(); }
 
  private:
-  std::FILE* f_;
-  std::vector<char> buffer_;
+  sim::OutputFile f_;
 };
 
 struct VehicleRecord {
@@ -66,13 +65,8 @@ const char* or_none(const Text& t) {
   return t.size() ? t.c_str() : "none";
 }
 
-}  // namespace
-
-int main(int argc, char** argv) try {
-  const auto options = landsim::dds::parse_service_options(argc, argv, "recorder");
-  if (options.out.empty()) throw std::runtime_error("--out is required");
-  const sim::Scenario s = sim::load_scenario(options.scenario);
-  landsim::dds::Service service(options);
+// Records the run into the folder `out` until the run stops; a failed write throws sim::WriteError.
+int record(landsim::dds::Service& service, const sim::Scenario& s, const std::string& out) {
   auto& p = service.participant();
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);
   landsim::dds::Reader<landsim::msg::AirData> air(p);
@@ -82,7 +76,7 @@ int main(int argc, char** argv) try {
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Writer<landsim::msg::Summary> summary(p);
 
-  const std::string dir = options.out + "/";
+  const std::string dir = out + "/";
   RawCsv state_csv(dir + "vehicle_state.csv",
                    "vehicle,step,t,Vx1,Vy1,Vz1,wx1,wy1,wz1,psi,theta,gamma,Xg,Yg,Zg,gear_height,climb_rate,touchdown,"
                    "dT_flown,dB_flown,dH_flown,dA_flown,engaged");
@@ -260,7 +254,32 @@ int main(int argc, char** argv) try {
       announced = true;
     }
   }
+  for (RawCsv* f : {&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv}) f->close();
+  for (auto& [id, r] : vehicles) r.frames->close();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const auto options = landsim::dds::parse_service_options(argc, argv, "recorder");
+  if (options.out.empty()) throw std::runtime_error("--out is required");
+  // A summary means a finished run (docs/runtime.md "The run folder"): never new frames beside an old one's.
+  if (std::filesystem::exists(options.out + "/summary.json"))
+    throw std::runtime_error("the run folder '" + options.out + "' holds a finished run (summary.json): give another " +
+                             "--out, or remove that run's files (landsim run --force does)");
+  const sim::Scenario s = sim::load_scenario(options.scenario);
+  landsim::dds::Service service(options);
+  try {
+    return record(service, s, options.out);
+  } catch (const sim::WriteError& e) {
+    // Issue 12: the run stops naming the file. The event reaches the orchestrator (which prints it) even when the
+    // log, on the same full disk, cannot be written.
+    spdlog::error("landsim-recorder: {}", e.what());
+    service.event(0, -1, 0.0, "write_failed", e.what());
+    service.events_acknowledged(std::chrono::seconds(2));
+    return 1;
+  }
 } catch (const std::exception& e) {
   spdlog::error("landsim-recorder: {}", e.what());
   return 1;

@@ -12,6 +12,8 @@ endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
+# Issue 12: nothing lost in the run folder (a full disk, a killed run, another run's folder, summary.json's text).
+landsim_integration_test(test_run_folder test_run_folder.cpp)
 landsim_integration_test(test_interop test_interop.cpp)
 # docs/topic-contract.md: a service of the run replaced by one started by hand.
 landsim_integration_test(test_swap test_swap.cpp)

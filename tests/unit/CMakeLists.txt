@@ -16,7 +16,7 @@ landsim_unit_test(test_airframe airframe/test_trim.cpp airframe/test_modes.cpp a
 landsim_unit_test(test_sim sim/test_aircraft_file.cpp sim/test_scenario.cpp sim/test_runner.cpp sim/test_autoland.cpp
                   sim/test_touchdown_evaluation.cpp sim/test_flare_zone.cpp
                   sim/test_takeover.cpp sim/test_ship_approach.cpp sim/test_deck_landing.cpp
-                  sim/test_anthropocentric_capture.cpp sim/test_desired_trajectory.cpp)
+                  sim/test_anthropocentric_capture.cpp sim/test_desired_trajectory.cpp sim/test_output_file.cpp)
 landsim_unit_test(test_control control/test_holds.cpp control/test_longitudinal_design.cpp control/test_roll_design.cpp
                   control/test_aircraft_design.cpp control/test_localizer_turn.cpp
                   control/test_trajectory_autopilot.cpp control/test_roll_channel.cpp
@@ -58,3 +58,8 @@ target_link_libraries(test_optim PRIVATE landsim_optim)
 add_executable(test_messages services/test_messages.cpp)
 target_link_libraries(test_messages PRIVATE landsim_service_common GTest::gtest_main)
 gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
+# services/orchestrator/json_text.hpp: summary.json's strings and numbers (the orchestrator is a program, no library).
+add_executable(test_json_text services/test_json_text.cpp ${PROJECT_SOURCE_DIR}/services/orchestrator/json_text.cpp)
+target_include_directories(test_json_text PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)
+target_link_libraries(test_json_text PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_json_text DISCOVERY_TIMEOUT 60)

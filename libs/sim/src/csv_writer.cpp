@@ -1,21 +1,11 @@
 #include "landsim/sim/csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
-
 namespace landsim::sim {
 
-CsvWriter::CsvWriter(const std::string& path, bool flush_every_row)
-    : file_(std::fopen(path.c_str(), "w")), flush_every_row_(flush_every_row), buffer_(4 << 20) {
-  if (!file_) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
-  std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
-  const std::string h = header() + "\n";
-  std::fputs(h.c_str(), file_);
-  std::fflush(file_);
+CsvWriter::CsvWriter(const std::string& path, bool flush_every_row) : file_(path), flush_every_row_(flush_every_row) {
+  file_.put(header() + "\n");
+  file_.flush();
 }
-
-CsvWriter::~CsvWriter() { std::fclose(file_); }
 
 std::string CsvWriter::header() {
   std::string h = "step,t";
@@ -26,15 +16,13 @@ std::string CsvWriter::header() {
 }
 
 void CsvWriter::write(const Sample& s) {
-  std::fprintf(file_, "%ld,%.17g", s.step, s.t);
-  for (int i = 0; i < kStateSize; ++i) std::fprintf(file_, ",%.17g", s.x[i]);
-  for (int i = 0; i < kControlSize; ++i) std::fprintf(file_, ",%.17g", s.u[i]);
-  std::fprintf(file_, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.air.wind.x(), s.air.wind.y(),
-               s.air.wind.z(), s.air.density, s.alpha, s.beta, s.airspeed, s.normal_load_factor, s.gear_height,
-               s.climb_rate);
-  if (flush_every_row_) std::fflush(file_);
+  file_.print("%ld,%.17g", s.step, s.t);
+  for (int i = 0; i < kStateSize; ++i) file_.print(",%.17g", s.x[i]);
+  for (int i = 0; i < kControlSize; ++i) file_.print(",%.17g", s.u[i]);
+  file_.print(",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.air.wind.x(), s.air.wind.y(),
+              s.air.wind.z(), s.air.density, s.alpha, s.beta, s.airspeed, s.normal_load_factor, s.gear_height,
+              s.climb_rate);
+  if (flush_every_row_) file_.flush();
 }
-
-void CsvWriter::flush() { std::fflush(file_); }
 
 }  // namespace landsim::sim

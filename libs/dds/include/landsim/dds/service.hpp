@@ -35,6 +35,8 @@ class Service {
 
   // Publishes an event (vehicle 0 = the run).
   void event(unsigned vehicle, long long step, double t, const std::string& kind, const std::string& text);
+  // Waits until every matched reader has acknowledged the events written (a last event before the process leaves).
+  bool events_acknowledged(std::chrono::milliseconds timeout) { return events_.acknowledged(timeout); }
   // Checks this process's endpoints against the run's topology (throws naming a mismatch), waits until they have
   // matched their peers or the run stops, then publishes the "ready" event (text: the role). A service waits as
   // long as it takes (one started by hand waits for the run); it says every 10 s what it is waiting for.

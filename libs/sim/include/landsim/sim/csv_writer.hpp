@@ -2,31 +2,28 @@
 // Results writing: one row per recorded frame, every double with 17 significant digits (a round trip is exact,
 // so two runs compare bit for bit). Only whole rows ever reach the file (a buffer larger than any flush
 // interval, flushed by us between rows), so a run that dies keeps every complete row: each row at once
-// (the default), or in blocks with flush() for a writer that cannot afford a system call a row.
-#include <cstdio>
+// (the default), or in blocks with flush() for a writer that cannot afford a system call a row. Every write is
+// checked (output_file.hpp): a full disk throws WriteError naming the file.
 #include <string>
-#include <vector>
 
+#include "landsim/sim/output_file.hpp"
 #include "landsim/sim/runner.hpp"
 
 namespace landsim::sim {
 
 class CsvWriter {
  public:
-  // Throws std::runtime_error if the file cannot be created.
+  // Throws WriteError if the file cannot be created.
   explicit CsvWriter(const std::string& path, bool flush_every_row = true);
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
 
   void write(const Sample& s);
-  void flush();
+  void flush() { file_.flush(); }
+  void close() { file_.close(); }
   static std::string header();
 
  private:
-  std::FILE* file_;
+  OutputFile file_;
   bool flush_every_row_;
-  std::vector<char> buffer_;
 };
 
 }  // namespace landsim::sim
