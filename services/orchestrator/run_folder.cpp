@@ -81,7 +81,7 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
     const auto& v = r.vehicles[i];
     const auto& x = v.last.x;
     j << (i ? "," : "") << "\n    {\"id\": " << v.vehicle << ", \"name\": " << json_string(s.vehicle(v.vehicle).name)
-      << ", \"end\": " << json_string(sim::end_reason_name(v.reason)) << ", \"message\": " << json_string(v.message)
+      << ", \"end\": " << json_string(std::string(sim::end_reason_name(v.reason))) << ", \"message\": " << json_string(v.message)
       << ",\n     \"t_s\": " << n(v.last.t) << ", \"x_m\": " << n(x[kXg]) << ", \"height_m\": " << n(x[kYg])
       << ", \"z_m\": " << n(x[kZg]) << ", \"sink_rate_mps\": " << n(-v.last.climb_rate)
       << ", \"airspeed_mps\": " << n(v.last.airspeed) << ",\n     \"alpha_deg\": " << n(v.last.alpha / deg)

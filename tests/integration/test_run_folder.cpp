@@ -147,7 +147,7 @@ TEST(RunFolder, SummaryJsonIsValidWhateverTheNames) {
   ASSERT_EQ(run({bin("landsim"), "run", "--in-process", odd, "--out", dir + "/odd"}, &out, dir), 0) << out;
   EXPECT_TRUE(strict_json(dir + "/odd/summary.json")) << read_file(dir + "/odd/summary.json");
   EXPECT_NE(read_file(dir + "/odd/summary.json").find(R"("name": "say \"hi\", back\\slash")"), std::string::npos);
-  const std::string bytes = renamed("bytes", R"("tab\t bell\a")", "not UTF-8: \xFF\xC3 end");
+  const std::string bytes = renamed("bytes", R"("tab\t bell\a")", "not UTF-8 \xFF\xC3 end");
   const int code = run({bin("landsim"), "run", "--in-process", bytes, "--out", dir + "/bytes"}, &out, dir);
   if (code == 2) {
     EXPECT_NE(out.find(bytes + ":"), std::string::npos) << out;
