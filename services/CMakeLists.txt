@@ -1,6 +1,7 @@
 # One folder per process (DESIGN "services/"); every executable goes to build/bin, where `landsim` finds them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# Each service links the part of libs/sim it uses: the ship and the atmosphere only the scenario file.
+# Each service links the part of libs/sim it uses (the ship and the atmosphere the simulation's for the checkpoint
+# formats only).
 function(landsim_service name sim_part)
   add_executable(landsim-${name} ${name}/main.cpp)
   target_link_libraries(landsim-${name} PRIVATE landsim_service_common ${sim_part})
@@ -10,8 +11,8 @@ add_library(landsim_service_common INTERFACE)
 target_link_libraries(landsim_service_common INTERFACE landsim_dds landsim_scenario spdlog::spdlog)
 target_include_directories(landsim_service_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
-landsim_service(atmosphere landsim_scenario)
-landsim_service(ship landsim_scenario)
+landsim_service(atmosphere landsim_simulation)
+landsim_service(ship landsim_simulation)
 landsim_service(plant landsim_simulation)
 landsim_service(autopilot landsim_simulation)
 target_link_libraries(landsim-autopilot PRIVATE landsim_trajopt_client)  # the desired trajectory from trajopt

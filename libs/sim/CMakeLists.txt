@@ -7,7 +7,9 @@ target_link_libraries(landsim_scenario PUBLIC landsim_airframe landsim_atmospher
 # … the simulation: the control sources, the arbitration, the frame, the runner, recording, touchdown evaluation …
 add_library(landsim_simulation src/runner.cpp src/csv_writer.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
                                src/deck_landing.cpp src/control_inputs.cpp src/automatic_controls.cpp
-                               src/pilot_controls.cpp src/arbiter.cpp src/vehicle_frame.cpp src/vehicle_recording.cpp)
+                               src/pilot_controls.cpp src/arbiter.cpp src/vehicle_frame.cpp src/vehicle_recording.cpp
+                               src/checkpoint_file.cpp src/plant_checkpoint.cpp src/recorder_checkpoint.cpp
+                               src/input_journal.cpp)
 target_link_libraries(landsim_simulation PUBLIC landsim_scenario)
 # … and the studies: flare trials, the anthropocentric desired trajectory (the optimizer), the takeover study.
 add_library(landsim_studies src/flare_trial.cpp src/desired_trajectory.cpp src/takeover_study.cpp)

@@ -2,6 +2,7 @@
 // For each VehicleState(i, k) it publishes AirData(i, k): the wind field and density at that place and time.
 #include <spdlog/spdlog.h>
 
+#include "checkpoint.hpp"
 #include "service_scenario.hpp"
 
 using namespace landsim;
@@ -13,9 +14,15 @@ int main(int argc, char** argv) try {
   landsim::dds::Reader<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::Writer<landsim::msg::AirData> air(service.participant());
   service.announce_ready(services::run_topology(scenario));
+  // A function of place and time (the turbulence too: wind_field.hpp): nothing to keep at a checkpoint.
+  services::Checkpointing checkpoints(service, true);
+  const auto write_checkpoint = [&](const std::string& folder, long boundary) {
+    services::write_boundary(checkpoints, folder, boundary);
+  };
 
   std::deque<landsim::msg::VehicleState> batch;
-  while (service.wait([&] { return !states.pending().empty(); }) || !batch.empty()) {
+  while (checkpoints.wait([&] { return !states.pending().empty(); }, [](long) { return true; }, write_checkpoint) ||
+         !batch.empty()) {
     {
       std::lock_guard<std::mutex> lock(service.participant().mutex());
       batch.swap(states.pending());

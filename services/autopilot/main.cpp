@@ -21,7 +21,7 @@ constexpr std::chrono::seconds kTrajoptTimeout{180};  // a runway capture is ≈
 int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kAutopilot;
-  role.serves = [](const sim::Vehicle&) { return true; };
+  role.serves = [](const sim::Vehicle& v) { return services::serves(sim::ControlRole::kAutopilot, v); };
   // One client of trajopt for the process when the run has an anthropocentric vehicle (whichever vehicles this process
   // serves: the endpoints are in the run's topology), created before the process is ready and owned by the vehicles'
   // sources (they go before the participant).
@@ -42,12 +42,11 @@ int main(int argc, char** argv) {
     if (v.anthropocentric && !v.lands_on_deck()) solved = ask(v);
     auto automatic = std::make_shared<sim::AutomaticControls>(
         s, v, [ask, solved](const sim::Vehicle& flown) { return solved ? *solved : ask(flown); });
-    const auto id = static_cast<unsigned>(v.id);
-    return [automatic, &service, id](const sim::ControlInputs& in) {
-      services::SourceStep out{automatic->step(in), ""};
+    return [automatic](const sim::ControlInputs& in) {
+      services::SourceStep out{automatic->step(in), "", {}};
       for (const auto& change : automatic->take_mode_changes())
-        service.event(id, in.step, change.t, "mode",
-                      std::string(control::to_string(change.from)) + " -> " + control::to_string(change.to));
+        out.events.push_back({"mode", change.t,
+                              std::string(control::to_string(change.from)) + " -> " + control::to_string(change.to)});
       if (const auto mode = automatic->mode()) out.mode = control::to_string(*mode);
       return out;
     };

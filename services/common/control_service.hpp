@@ -11,19 +11,13 @@
 #include <map>
 #include <string>
 
+#include "control_checkpoint.hpp"
 #include "landsim/dds/step_join.hpp"
 #include "landsim/sim/arbiter.hpp"
 #include "landsim/sim/control_inputs.hpp"
 #include "service_scenario.hpp"
 
 namespace landsim::services {
-
-// One vehicle's source in a control process: its controls of step k and the autoland's mode after them ("" none).
-struct SourceStep {
-  Controls u;
-  std::string mode;
-};
-using VehicleSource = std::function<SourceStep(const sim::ControlInputs&)>;
 
 struct ControlRole {
   sim::ControlRole role;  // its name is the Controls' source and the process's default name
@@ -33,13 +27,6 @@ struct ControlRole {
 
 inline int run_control_service(int argc, char** argv, const ControlRole& role) try {
   const std::string name(sim::to_string(role.role));
-  struct Channel {
-    const sim::Vehicle* v;
-    VehicleSource source;
-    long next = 0;  // the step whose controls come next
-    bool done = false;  // its touchdown state came, or its last step was answered
-    landsim::dds::StepJoin<landsim::msg::VehicleState, landsim::msg::AirData> inputs;
-  };
   const auto options = landsim::dds::parse_service_options(argc, argv, name);
   const sim::Scenario scenario = sim::load_scenario(options.scenario);
   landsim::dds::Service service(options);
@@ -47,14 +34,15 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   landsim::dds::Reader<landsim::msg::AirData> air(service.participant());
   landsim::dds::Reader<landsim::msg::ShipState> ship(service.participant());
   landsim::dds::Writer<landsim::msg::Controls> controls(service.participant());
-  std::map<unsigned, Channel> channels;
+  std::map<unsigned, SourceChannel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
     if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, false, {}};
   const long last_step = std::lround(scenario.end_time / scenario.frame);
   std::map<long, landsim::msg::ShipState> ships;  // one ship for every vehicle, by step
   service.announce_ready(run_topology(scenario));
+  ControlCheckpoints checkpoints(service, channels);  // with --resume: the sources replayed to the checkpoint
 
-  const auto ready = [&](const Channel& c) { return c.inputs.complete(c.next) && (!scenario.ship || ships.count(c.next)); };
+  const auto ready = [&](const SourceChannel& c) { return c.inputs.complete(c.next) && (!scenario.ship || ships.count(c.next)); };
   const auto sort_in = [&] {
     for (auto& s : states.pending())  // step −1 is the plant's trim point, for the atmosphere; no frame follows a touchdown
       if (auto it = channels.find(s.vehicle()); it != channels.end() && s.step() >= 0) {
@@ -71,7 +59,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
       if (ready(c)) return true;
     return false;
   };
-  while (service.wait(sort_in)) {
+  while (checkpoints.wait(sort_in)) {
     for (auto& [id, c] : channels) {
       while (true) {
         sim::ControlInputs in;
@@ -89,9 +77,11 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
         in.x = state_of(s);
         in.flown = flown_of(s);
         in.engaged = s.engaged().to_string() == name;
+        checkpoints.consumed(id, in);
         const SourceStep out = c.source(in);
         auto m = controls_message(id, s.step(), s.t(), out.u, name, in.engaged, out.mode);
         controls.write(m);
+        for (const auto& e : out.events) service.event(id, in.step, e.t, e.kind, e.text);
         ++c.next;
         c.done = c.done || c.next > last_step;
       }

@@ -16,6 +16,7 @@
 
 #include "landsim/dds/readiness.hpp"
 #include "landsim/dds/service.hpp"
+#include "checkpoint.hpp"
 #include "launch.hpp"
 #include "processes.hpp"
 #include "run_folder.hpp"
@@ -40,14 +41,16 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 
 }  // namespace
 
-int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
+int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died) {
   using landsim::dds::Role;
   const landsim::dds::Topology topology = services::run_topology(s);
   const std::vector<Role> elsewhere = started_elsewhere(topology, o.without, o.attach);  // before anything starts
   const std::string option = o.attach ? "--attach" : "--without " + join(o.without, ",");
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
-  const std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string());
+  std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string());
+  RunCheckpoints checkpoints(s, o, topology);
+  checkpoints.add_arguments(services);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
   write_manifest(o.out, s, "distributed",
@@ -78,6 +81,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   std::set<std::string> ready;  // the roles (and names) that announced ready
   std::map<unsigned, Progress> progress;
   for (const auto& v : s.vehicles) progress[static_cast<unsigned>(v.id)] = {};
+  checkpoints.resume(progress);
   std::map<unsigned, landsim::msg::Summary> summary;
   bool recorded = false;
   std::string failure;
@@ -87,6 +91,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
     for (auto& e : events.pending()) {
       if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
       if (e.kind() == "recorded") recorded = true;
+      checkpoints.heard(e);
       if (e.kind() == "diverged" && !o.quiet) spdlog::warn("{}", e.text());
     }
     for (auto& m : states.pending())
@@ -102,6 +107,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   // A dead child stops the run (checked whenever the wait wakes, at least every 100 ms).
   const auto dead = [&] {
     if (auto c = children.reap()) {
+      service_died = true;
       failure = "service '" + c->name + "' (pid " + std::to_string(c->pid) + ") " + Processes::describe(*c) +
                 "; see " + o.out + "/" + c->name + ".log";
       return true;
@@ -195,16 +201,19 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
         }
     }
     if (all_ended) break;
+    const bool checkpoint_moved = checkpoints.advance(slowest);
     long grant = slowest + o.window;
     if (o.realtime > 0) {
       const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
-      grant = std::min(grant, static_cast<long>(std::floor(o.realtime * wall / s.frame)));
+      grant = std::min(grant, o.resume_from + static_cast<long>(std::floor(o.realtime * wall / s.frame)));
     }
-    if (grant > granted) {
-      granted = grant;
+    grant = checkpoints.limit(grant);
+    if (grant > granted || checkpoint_moved) {
+      granted = std::max(granted, grant);
       landsim::msg::StepGrant g;
       g.step_max(granted);
       g.stop(false);
+      checkpoints.fill(g);
       grants.write(g);
     }
     if (!o.quiet && Clock::now() >= next_report) {
@@ -221,11 +230,12 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
           long now_slowest = last_step + 1;
           for (const auto& [id, pr] : progress)
             if (!pr.ended) now_slowest = std::min(now_slowest, pr.step);
-          return now_slowest > slowest;
+          return now_slowest > slowest || checkpoints.due();
         },
         std::chrono::milliseconds(o.realtime > 0 ? 5 : 100));
     if (dead()) return fail(failure);
     if (landsim::dds::stop_requested()) return fail("interrupted");
+    if (const auto why = checkpoints.stalled()) return fail(*why);
   }
 
   // 3. The recorder has every frame and every summary is in: stop the services and write the run folder.

@@ -19,10 +19,17 @@ struct DistributedOptions {
   double connect_timeout = 30;       // s: for a service started elsewhere to announce ready
   int domain = -1;          // −1: pick a free one
   bool quiet = false;       // no progress lines
+  // Checkpoint and resume (docs/runtime.md): a checkpoint every this much simulated time (s, 0: none), the restarts
+  // of every service from the last checkpoint when one dies, and the boundary to start from (0: step 0).
+  double checkpoint_every = 0;
+  int restart_failed = 0;
+  long resume_from = 0;
 };
 
 // Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws
 // UsageError (usage_error.hpp) for a bad --without, before anything starts.
 int run_distributed(const sim::Scenario& s, const DistributedOptions& o);
+// One attempt of it, from o.resume_from (resume_command.cpp restarts it); service_died: it ended on a dead service.
+int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died);
 
 }  // namespace landsim::orchestrator

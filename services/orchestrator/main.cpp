@@ -23,6 +23,7 @@
 #include "takeover_report.hpp"
 #include "distributed.hpp"
 #include "optimize_command.hpp"
+#include "resume_command.hpp"
 #include "run_folder.hpp"
 #include "usage_error.hpp"
 
@@ -151,11 +152,27 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
   run_cmd->add_flag("--quiet", dist.quiet, "no progress lines");
+  run_cmd->add_option("--checkpoint-every", dist.checkpoint_every,
+                      "write every service's state each T s of simulated time (landsim resume)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--restart-failed", dist.restart_failed,
+                      "restart every service from the last checkpoint when one dies, at most N times")
+      ->check(CLI::NonNegativeNumber);
+  orchestrator::ResumeOptions resume_options;
+  auto* resume_cmd = orchestrator::add_resume_command(app, resume_options);
   orchestrator::OptimizeOptions optimize_options;
   auto* optimize_cmd = orchestrator::add_optimize_command(app, optimize_options);
   CLI11_PARSE(app, argc, argv);
   if (dist.attach && dist.domain < 0) {
     std::cerr << "landsim: --attach needs --domain\n";
+    return 2;
+  }
+  if (in_process && dist.checkpoint_every > 0) {
+    std::cerr << "landsim: --checkpoint-every is for distributed runs (an in-process run is one process: run it again)\n";
+    return 2;
+  }
+  if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process)) {
+    std::cerr << "landsim: --restart-failed restarts the services it started: not with --attach, --without or --in-process\n";
     return 2;
   }
 
@@ -169,6 +186,7 @@ int main(int argc, char** argv) {
       return orchestrator::run_distributed(s, dist);
     }
     if (*optimize_cmd) return orchestrator::optimize(optimize_options);
+    if (*resume_cmd) return orchestrator::resume(resume_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -11,10 +11,10 @@ using namespace landsim;
 int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kPilot;
-  role.serves = [](const sim::Vehicle& v) { return v.pilot.has_value(); };
+  role.serves = [](const sim::Vehicle& v) { return services::serves(sim::ControlRole::kPilot, v); };
   role.source = [](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service&) {
     auto pilot = std::make_shared<sim::PilotControls>(s, v);
-    return [pilot](const sim::ControlInputs& in) { return services::SourceStep{pilot->step(in), ""}; };
+    return [pilot](const sim::ControlInputs& in) { return services::SourceStep{pilot->step(in), "", {}}; };
   };
   return services::run_control_service(argc, argv, role);
 }

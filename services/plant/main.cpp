@@ -8,33 +8,14 @@
 #include <map>
 #include <memory>
 
-#include "landsim/airframe/plant.hpp"
+#include "checkpoint.hpp"
 #include "landsim/airframe/touchdown.hpp"
-#include "landsim/dds/step_join.hpp"
-#include "landsim/sim/arbiter.hpp"
 #include "landsim/sim/vehicle_frame.hpp"
-#include "service_scenario.hpp"
+#include "vehicle_run.hpp"
 
 using namespace landsim;
 
-namespace {
-
-struct VehicleRun {
-  const sim::Vehicle* v;
-  std::unique_ptr<airframe::Plant> plant;
-  std::unique_ptr<sim::Arbiter> arbiter;
-  State x;
-  Controls flown;                              // over the frame before
-  std::optional<control::AutolandMode> mode;   // the autopilot's, after the step before
-  sim::ControlRole engaged = sim::ControlRole::kAutopilot;  // of step k
-  long k = 0;              // the step whose state was last published
-  bool started = false;    // x and flown hold the initial condition
-  bool published = false;  // state k is out
-  bool done = false;
-  landsim::dds::StepJoin<landsim::msg::AirData, landsim::msg::Controls> inputs;
-};
-
-}  // namespace
+using services::VehicleRun;
 
 int main(int argc, char** argv) try {
   const auto options = landsim::dds::parse_service_options(argc, argv, "plant");
@@ -53,8 +34,14 @@ int main(int argc, char** argv) try {
     r.arbiter = std::make_unique<sim::Arbiter>(*v);
     runs.emplace(static_cast<unsigned>(v->id), std::move(r));
   }
+  services::Checkpointing checkpoints(service, false);
+  if (checkpoints.resuming()) {  // every vehicle as at the checkpoint: started, its state not yet published
+    const std::string file = checkpoints.plant_file(checkpoints.resume_folder());
+    services::restore(runs, sim::read_plant_checkpoint(file), file);
+  }
   service.announce_ready(services::run_topology(s));
   for (auto& [id, r] : runs) {  // the trim points, for the air at them (step −1)
+    if (r.started) continue;  // resumed
     if (const auto point = sim::trim_point(*r.v)) {
       auto m = services::state_message(id, -1, 0.0, State::Zero(), Controls::Zero(), "");
       m.x()[kXg] = point->x(), m.x()[kYg] = point->y(), m.x()[kZg] = point->z();
@@ -75,6 +62,7 @@ int main(int argc, char** argv) try {
     ends.write(e);
     if (!message.empty()) service.event(e.vehicle(), step, t, "diverged", message);
     r.done = true;
+    r.end.end_step = step, r.end.end_t = t, r.end.end_reason = reason, r.end.end_message = message;
   };
   const auto publish = [&](VehicleRun& r, long step, double t, bool touchdown) {
     auto m = services::state_message(static_cast<unsigned>(r.v->id), step, t, r.x, r.flown,
@@ -103,7 +91,11 @@ int main(int argc, char** argv) try {
     return false;
   };
   bool all_done = false;
-  while (!all_done && service.wait(work)) {
+  const auto at_boundary = [&](long boundary) { return services::at_boundary(runs, boundary); };
+  const auto write_checkpoint = [&](const std::string& folder, long boundary) {
+    sim::write_plant_checkpoint(checkpoints.state_file(folder), services::checkpoint_of(runs, boundary));
+  };
+  while (!all_done && checkpoints.wait(work, at_boundary, write_checkpoint)) {
     all_done = true;
     for (auto& [id, r] : runs) {
       if (r.done) continue;

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 #include "landsim/sim/vehicle_recording.hpp"
+#include "recorder_checkpoint.hpp"
 #include "run.h"
 #include "service_scenario.hpp"
 #include "events.h"
@@ -27,12 +29,15 @@ namespace {
 // complete line, without a system call a line.
 class RawCsv {
  public:
-  RawCsv(const std::string& path, const std::string& header) : f_(std::fopen(path.c_str(), "w")), buffer_(4 << 20) {
+  // append: go on after the lines already in the file (a resumed run), no header.
+  RawCsv(const std::string& path, const std::string& header, bool append = false)
+      : path_(path), f_(std::fopen(path.c_str(), append ? "a" : "w")), buffer_(4 << 20) {
     if (!f_) throw std::runtime_error("cannot create " + path);
     std::setvbuf(f_, buffer_.data(), _IOFBF, buffer_.size());
-    std::fprintf(f_, "%s\n", header.c_str());
+    if (!append) std::fprintf(f_, "%s\n", header.c_str());
     flush();
   }
+  const std::string& path() const { return path_; }
   ~RawCsv() { std::fclose(f_); }
   template <class... A>
   void line(const char* fmt, A... a) {
@@ -42,22 +47,12 @@ class RawCsv {
   void flush() { std::fflush(f_); }
 
  private:
+  std::string path_;
   std::FILE* f_;
   std::vector<char> buffer_;
 };
 
-struct VehicleRecord {
-  const sim::Vehicle* v;
-  std::unique_ptr<sim::CsvWriter> frames;
-  std::map<long, landsim::msg::VehicleState> states;
-  std::map<long, landsim::msg::AirData> air;
-  std::map<std::string, std::map<long, landsim::msg::Controls>> controls;  // by source, by step
-  long next = 0;                      // the next frame to join
-  std::optional<landsim::msg::VehicleEnd> end;
-  std::unique_ptr<sim::VehicleRecording> recording;  // the frames written, as the in-process runner's
-  bool finished = false;
-  std::map<std::string, long> last_step;  // per topic, for gap detection
-};
+using services::VehicleRecord;
 
 // An empty text field as "none" (no autoland mode; the trim point's state has no source): a CSV row never ends in
 // an empty field.
@@ -83,27 +78,34 @@ int main(int argc, char** argv) try {
   landsim::dds::Writer<landsim::msg::Summary> summary(p);
 
   const std::string dir = options.out + "/";
+  services::RecorderCheckpoints checkpoints(service, s, dir);  // with --resume: every file cut back to the checkpoint
+  const bool append = checkpoints.resuming();
   RawCsv state_csv(dir + "vehicle_state.csv",
                    "vehicle,step,t,Vx1,Vy1,Vz1,wx1,wy1,wz1,psi,theta,gamma,Xg,Yg,Zg,gear_height,climb_rate,touchdown,"
-                   "dT_flown,dB_flown,dH_flown,dA_flown,engaged");
-  RawCsv air_csv(dir + "air_data.csv", "vehicle,step,t,wind_x,wind_y,wind_z,density");
-  RawCsv controls_csv(dir + "controls.csv", "vehicle,step,t,dT,dB,dH,dA,source,engaged,mode");
-  RawCsv end_csv(dir + "vehicle_end.csv", "vehicle,step,t,reason,message");
-  RawCsv ship_csv(dir + "ship_state.csv", "step,t,x,y,z,vx,vy,vz,course,approach_heading");
-  RawCsv event_csv(dir + "events.csv", "vehicle,step,t,source,kind,text");
+                   "dT_flown,dB_flown,dH_flown,dA_flown,engaged", append);
+  RawCsv air_csv(dir + "air_data.csv", "vehicle,step,t,wind_x,wind_y,wind_z,density", append);
+  RawCsv controls_csv(dir + "controls.csv", "vehicle,step,t,dT,dB,dH,dA,source,engaged,mode", append);
+  RawCsv end_csv(dir + "vehicle_end.csv", "vehicle,step,t,reason,message", append);
+  RawCsv ship_csv(dir + "ship_state.csv", "step,t,x,y,z,vx,vy,vz,course,approach_heading", append);
+  RawCsv event_csv(dir + "events.csv", "vehicle,step,t,source,kind,text", append);
   std::map<unsigned, VehicleRecord> vehicles;
   for (const auto& v : s.vehicles) {
     VehicleRecord r;
     r.v = &v;
-    r.frames = std::make_unique<sim::CsvWriter>(dir + "vehicle_" + std::to_string(v.id) + ".csv", false);
+    r.frames = std::make_unique<sim::CsvWriter>(dir + services::RecorderCheckpoints::frames_file(v.id), false, append);
     r.recording = std::make_unique<sim::VehicleRecording>(s, v, [frames = r.frames.get()](const sim::Sample& x) {
       frames->write(x);
     });
     vehicles.emplace(static_cast<unsigned>(v.id), std::move(r));
   }
-  service.announce_ready(services::run_topology(s));
-
   long ship_last = -1;
+  checkpoints.restore(vehicles, ship_last);
+  service.announce_ready(services::run_topology(s));
+  for (auto& [id, r] : vehicles)  // those whose run ended before the checkpoint resumed from
+    if (r.finished) {
+      auto m = services::summary_message(r);
+      summary.write(m);
+    }
   std::map<long, ship::ShipState> ships;  // by step: the deck's axes of a deck landing's frames
   const auto gap = [&](VehicleRecord& r, const std::string& topic, long step) {
     auto it = r.last_step.emplace(topic, -1).first;  // every topic starts at step 0: a missing start is a gap too
@@ -136,7 +138,15 @@ int main(int argc, char** argv) try {
     return true;
   };
   bool announced = false;
-  while (service.wait(take)) {
+  std::vector<RawCsv*> raw{&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv};
+  std::vector<std::string> files;  // by name in the run folder
+  for (RawCsv* f : raw) files.push_back(std::filesystem::path(f->path()).filename());
+  for (auto& [id, r] : vehicles) files.push_back(services::RecorderCheckpoints::frames_file(r.v->id));
+  const auto flush = [&] {
+    for (RawCsv* f : raw) f->flush();
+    for (auto& [id, r] : vehicles) r.frames->flush();
+  };
+  while (checkpoints.wait(take, vehicles, ship_last, files, flush)) {
     for (auto& m : st) {
       state_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,"
                      "%.17g,%.17g,%.17g,%.17g,%s",
@@ -180,9 +190,11 @@ int main(int argc, char** argv) try {
                     m.t(), m.touchdown_point()[0], m.touchdown_point()[1], m.touchdown_point()[2], m.velocity()[0],
                     m.velocity()[1], m.velocity()[2], m.course(), m.approach_heading());
     }
-    for (auto& m : ev)
+    for (auto& m : ev) {
+      checkpoints.heard(m);
       event_csv.line("%u,%lld,%.17g,%s,%s,\"%s\"", m.vehicle(), static_cast<long long>(m.step()), m.t(),
                      m.source().c_str(), m.kind().c_str(), m.text().c_str());
+    }
     st.clear(), ai.clear(), co.clear(), en.clear(), sh.clear(), ev.clear();
 
     // Join frames in order: state k + air k + the engaged source's controls k (and the ship at k for a deck
@@ -212,33 +224,8 @@ int main(int argc, char** argv) try {
         // The vehicle's last frame is joined: the end (which may arrive before or after it) closes the file.
         if (!(r.end && r.recording->last() && r.next > r.end->step())) break;
         r.finished = true;
-        const sim::VehicleResult& result =
-            r.recording->finish(sim::end_reason(r.end->reason().to_string()), r.end->message().to_string());
-        const sim::Sample& last = result.last;
-        landsim::msg::Summary m;
-        m.vehicle(id);
-        m.name(r.v->name.substr(0, 64));
-        m.end(r.end->reason());
-        m.message(r.end->message());
-        m.t(last.t);
-        m.x(last.x[kXg]);
-        m.height(last.x[kYg]);
-        m.z(last.x[kZg]);
-        m.sink_rate(-last.climb_rate);
-        m.airspeed(last.airspeed);
-        m.pitch(last.x[kTheta]);
-        m.bank(last.x[kGamma]);
-        m.heading(last.x[kPsi]);
-        const sim::Sample& in_landing = result.landing;
-        m.landing_x(in_landing.x[kXg]);
-        m.landing_height(in_landing.x[kYg]);
-        m.landing_z(in_landing.x[kZg]);
-        m.landing_heading(in_landing.x[kPsi]);
-        const sim::ApproachSummary& a = result.approach;
-        m.peak_load_factor(a.peak_load_factor);
-        m.max_glideslope_deviation(a.max_glideslope_deviation);
-        m.max_lateral_deviation(a.max_lateral_deviation);
-        m.bank_limit_exceedances(a.bank_limit_exceedances);
+        r.result = r.recording->finish(sim::end_reason(r.end->reason().to_string()), r.end->message().to_string());
+        auto m = services::summary_message(r);
         summary.write(m);
       }
     }

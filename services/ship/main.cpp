@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "checkpoint.hpp"
 #include "service_scenario.hpp"
 
 using namespace landsim;
@@ -15,9 +16,14 @@ int main(int argc, char** argv) try {
   landsim::dds::Writer<landsim::msg::ShipState> writer(service.participant());
   service.announce_ready(services::run_topology(scenario));
 
+  // A function of time: its state at a checkpoint boundary K is only that it has published every step before K.
+  services::Checkpointing checkpoints(service, false);
+  const long first = checkpoints.resuming() ? sim::read_plant_checkpoint(checkpoints.plant_file(checkpoints.resume_folder())).boundary : 0;
   const long last = std::lround(scenario.end_time / scenario.frame);
-  for (long k = 0; k <= last; ++k) {
-    if (!service.wait([&] { return service.granted() >= k; })) break;
+  for (long k = first; k <= last; ++k) {
+    if (!checkpoints.wait([&] { return service.granted() >= k; }, [&](long boundary) { return k == boundary; },
+                          [&](const std::string& folder, long boundary) { services::write_boundary(checkpoints, folder, boundary); }))
+      break;
     const double t = static_cast<double>(k) * scenario.frame;
     auto m = services::ship_message(k, ship::ship_state(*scenario.ship, t));
     writer.write(m);

@@ -12,6 +12,8 @@ endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
+# docs/runtime.md "Checkpoint and resume": landsim resume, --restart-failed.
+landsim_integration_test(test_resume test_resume.cpp)
 landsim_integration_test(test_interop test_interop.cpp)
 # docs/topic-contract.md: a service of the run replaced by one started by hand.
 landsim_integration_test(test_swap test_swap.cpp)

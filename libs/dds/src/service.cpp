@@ -18,6 +18,7 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
   app.add_option("--name", o.name, "name in events and messages");
   app.add_option("--out", o.out, "the run folder");
   app.add_option("--vehicles", o.vehicles, "vehicle ids served by this process, comma-separated (default: all)");
+  app.add_option("--resume", o.resume, "start from this checkpoint folder (RUN/checkpoints/K)")->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -58,6 +59,8 @@ void Service::announce_ready(const Topology& run) {
 void Service::take_grants() {
   for (const auto& g : grants_.pending()) {
     step_max_ = std::max<long long>(step_max_, g.step_max());
+    checkpoint_ = g.checkpoint();
+    sealed_ = g.sealed();
     if (g.stop()) {
       stop_ = true;
       stop_reason_ = g.reason();

@@ -6,10 +6,11 @@
 
 namespace landsim::sim {
 
-CsvWriter::CsvWriter(const std::string& path, bool flush_every_row)
-    : file_(std::fopen(path.c_str(), "w")), flush_every_row_(flush_every_row), buffer_(4 << 20) {
+CsvWriter::CsvWriter(const std::string& path, bool flush_every_row, bool append)
+    : file_(std::fopen(path.c_str(), append ? "a" : "w")), flush_every_row_(flush_every_row), buffer_(4 << 20) {
   if (!file_) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
   std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
+  if (append) return;
   const std::string h = header() + "\n";
   std::fputs(h.c_str(), file_);
   std::fflush(file_);

@@ -20,9 +20,10 @@ struct ServiceOptions {
   std::string out;       // the run folder (for the services that write files)
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
   Role role = Role::plant;  // what the process is in the run's topology
+  std::string resume;    // a checkpoint folder to start from (docs/runtime.md "Checkpoint and resume")
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2]; exits with a usage message on bad
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--resume DIR]; exits with a usage message on bad
 // arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
@@ -47,6 +48,11 @@ class Service {
   long long granted() const { return step_max_; }
   bool stopping() const { return stop_ || stop_requested(); }
   const std::string& stop_reason() const { return stop_reason_; }
+  // The checkpoint asked for by the latest grant (docs/runtime.md "Checkpoint and resume"): its boundary K (≤ 0: none)
+  // and whether the plant's state at K is written; only with the lock held. checkpointed(K) answers (an event).
+  long long checkpoint() const { return checkpoint_; }
+  bool checkpoint_sealed() const { return sealed_; }
+  void checkpointed(long long boundary) { event(0, boundary, 0.0, "checkpointed", role_name(options_.role)); }
 
  private:
   void take_grants();
@@ -57,6 +63,8 @@ class Service {
   long long step_max_ = -1;
   bool stop_ = false;
   std::string stop_reason_;
+  long long checkpoint_ = 0;
+  bool sealed_ = false;
 };
 
 }  // namespace landsim::dds

@@ -24,6 +24,11 @@ class Arbiter {
   ControlRole engaged() const { return engaged_; }
   std::optional<double> takeover_time() const { return takeover_time_; }
   bool took_over_at(double t) const { return takeover_time_ && *takeover_time_ == t; }
+  // Back to a state it had (engaged() and takeover_time() of a checkpoint: docs/runtime.md "Checkpoint and resume").
+  void restore(ControlRole engaged, std::optional<double> takeover_time) {
+    engaged_ = engaged;
+    takeover_time_ = takeover_time;
+  }
 
  private:
   const Vehicle& v_;

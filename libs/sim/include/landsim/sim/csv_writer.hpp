@@ -13,8 +13,9 @@ namespace landsim::sim {
 
 class CsvWriter {
  public:
-  // Throws std::runtime_error if the file cannot be created.
-  explicit CsvWriter(const std::string& path, bool flush_every_row = true);
+  // Throws std::runtime_error if the file cannot be created. append: go on after the rows already in the file
+  // (a resumed run: docs/runtime.md "Checkpoint and resume"), no header.
+  explicit CsvWriter(const std::string& path, bool flush_every_row = true, bool append = false);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;

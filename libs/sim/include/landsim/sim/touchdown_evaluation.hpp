@@ -32,6 +32,14 @@ class ApproachMonitor {
   double max_lateral_deviation() const { return a_.max_lateral_deviation; }
   long bank_limit_exceedances() const { return a_.bank_limit_exceedances; }
   const ApproachSummary& summary() const { return a_; }
+  // Its whole state, for a checkpoint (docs/runtime.md "Checkpoint and resume").
+  struct State {
+    ApproachSummary summary;
+    bool final = false;
+    std::optional<double> last_glideslope;
+  };
+  State state() const { return {a_, final_, last_glideslope_}; }
+  void restore(const State& s) { a_ = s.summary, final_ = s.final, last_glideslope_ = s.last_glideslope; }
 
  private:
   ApproachSummary a_;

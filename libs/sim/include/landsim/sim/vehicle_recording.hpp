@@ -21,6 +21,16 @@ class VehicleRecording {
   const VehicleResult& finish(EndReason reason, std::string message);
   const std::optional<Sample>& last() const { return last_; }
 
+  // Its whole state between two frames, for a checkpoint (docs/runtime.md "Checkpoint and resume").
+  struct Snapshot {
+    ApproachMonitor::State monitor;
+    std::optional<Sample> last;
+    std::optional<ship::ShipState> last_ship;
+    bool last_recorded = false;
+  };
+  Snapshot snapshot() const { return {monitor_.state(), last_, last_ship_, last_recorded_}; }
+  void restore(const Snapshot& s) { monitor_.restore(s.monitor), last_ = s.last, last_ship_ = s.last_ship, last_recorded_ = s.last_recorded; }
+
  private:
   void record(const Sample& sample);
   Sample landing(const Sample& sample) const;
