@@ -87,26 +87,33 @@ std::optional<std::string> RunCheckpoints::stalled() const {
          " s; not answered by:" + missing;
 }
 
-long last_complete_checkpoint(const std::string& out) {
-  long last = 0;
+namespace {
+
+// The boundaries that have a folder in checkpoints/.
+std::vector<std::pair<long, fs::path>> checkpoint_folders(const std::string& out) {
+  std::vector<std::pair<long, fs::path>> found;
   const fs::path folder = fs::path(out) / "checkpoints";
-  if (!fs::is_directory(folder)) return 0;
+  if (!fs::is_directory(folder)) return found;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename();
-    if (!entry.is_directory() || name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (fs::exists(entry.path() / "complete")) last = std::max(last, std::stol(name));
+    if (entry.is_directory() && !name.empty() && name.find_first_not_of("0123456789") == std::string::npos)
+      found.emplace_back(std::stol(name), entry.path());
   }
+  return found;
+}
+
+}  // namespace
+
+long last_complete_checkpoint(const std::string& out) {
+  long last = 0;
+  for (const auto& [boundary, folder] : checkpoint_folders(out))
+    if (fs::exists(folder / "complete")) last = std::max(last, boundary);
   return last;
 }
 
 void prepare_resume(const std::string& out, long boundary) {
-  const fs::path folder = fs::path(out) / "checkpoints";
-  if (!fs::is_directory(folder)) return;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string name = entry.path().filename();
-    if (!entry.is_directory() || name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (std::stol(name) > boundary) fs::remove_all(entry.path());
-  }
+  for (const auto& [k, folder] : checkpoint_folders(out))
+    if (k > boundary) fs::remove_all(folder);
 }
 
 }  // namespace landsim::orchestrator

@@ -78,7 +78,7 @@ TEST(Resume, ARunKilledHalfwayAndResumedGivesTheUninterruptedHistories) {
   std::string out;
   ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/whole", "--quiet"}, &out, dir), 0) << out;
   {
-    Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/cut", "--checkpoint-every", "2", "--quiet"},
+    Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/cut", "--checkpoint-every", "2", "--realtime", "4", "--quiet"},
                             dir + "/cut.txt");
     wait_for_half(dir + "/cut", landsim);
     std::cout << "  killed at " << lines(dir + "/cut/vehicle_state.csv").size() << " of " << kStateLines
@@ -102,7 +102,7 @@ TEST_P(RestartFailed, AKilledServiceIsRestartedFromTheLastCheckpointAndTheHistor
   const std::string file = scenario_copy(dir, "shared_world.yaml", kSeconds);
   std::string out;
   ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/whole", "--quiet"}, &out, dir), 0) << out;
-  Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/run", "--checkpoint-every", "2",
+  Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/run", "--checkpoint-every", "2", "--realtime", "4",
                            "--restart-failed", "1", "--quiet"},
                           dir + "/landsim.txt");
   wait_for_half(dir + "/run", landsim);
