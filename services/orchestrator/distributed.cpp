@@ -18,6 +18,7 @@
 
 #include "landsim/dds/readiness.hpp"
 #include "landsim/dds/service.hpp"
+#include "checkpoint.hpp"
 #include "launch.hpp"
 #include "processes.hpp"
 #include "run_folder.hpp"
@@ -51,7 +52,7 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 
 }  // namespace
 
-int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
+int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died) {
   using landsim::dds::Role;
   const landsim::dds::Topology topology = services::run_topology(s);
   const std::vector<Role> elsewhere = started_elsewhere(topology, o.without, o.attach);  // before anything starts
@@ -59,8 +60,9 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
   const std::string run_id = new_run_id(o.out);
-  const std::vector<Launch> services =
-      launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id);
+  std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id);
+  RunCheckpoints checkpoints(s, o, topology);
+  checkpoints.add_arguments(services);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
   write_manifest(o.out, s, "distributed",
@@ -88,7 +90,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
         if (gone.empty()) gone = "domain " + std::to_string(domain) + " has a run already (its orchestrator " +
                                  n.owner.describe() + ", run " + n.owner.run + "); choose another --domain";
       } else if (n.kind == landsim::dds::Notice::Kind::gone) {
-        if (gone.empty()) gone = "service " + n.text();
+        if (gone.empty()) gone = "service " + n.text(), service_died = true;  // --restart-failed restarts it
         if (n.how == landsim::dds::Departure::lease_expired && !culprit) culprit = n.who.pid;
       } else {
         std::cerr << "landsim: " << n.text() << std::endl;
@@ -120,6 +122,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   std::set<std::string> ready;  // the roles (and names) that announced ready
   std::map<unsigned, Progress> progress;
   for (const auto& v : s.vehicles) progress[static_cast<unsigned>(v.id)] = {};
+  checkpoints.resume(progress);
   std::map<unsigned, landsim::msg::Summary> summary;
   bool recorded = false;
   std::string failure;
@@ -132,6 +135,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
       if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
       if (e.kind() == "recorded") recorded = true;
       if (e.kind() == "write_failed") write_failed = e.text().to_string(), failed_writer = e.source().to_string();
+      checkpoints.heard(e);
       if (e.kind() == "diverged" && !o.quiet) spdlog::warn("{}", e.text());
     }
     for (auto& m : states.pending())
@@ -149,6 +153,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   // least every 100 ms).
   const auto dead = [&] {
     if (auto c = children.reap()) {
+      service_died = true;
       if (WIFEXITED(c->status))  // it left on an error of its own: its last event, if any, names it
         p.wait_until([&] { take(); return !write_failed.empty(); }, std::chrono::milliseconds(500));
       failure = "service '" + c->name + "' (pid " + std::to_string(c->pid) + ") " + Processes::describe(*c) +
@@ -266,16 +271,19 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
           << "came, see the services' logs in " << o.out << ")";
       return fail(why.str());
     }
+    const bool checkpoint_moved = checkpoints.advance(slowest);
     long grant = slowest + o.window;
     if (o.realtime > 0) {
       const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
-      grant = std::min(grant, static_cast<long>(std::floor(o.realtime * wall / s.frame)));
+      grant = std::min(grant, o.resume_from + static_cast<long>(std::floor(o.realtime * wall / s.frame)));
     }
-    if (grant > granted) {
-      granted = grant;
+    grant = checkpoints.limit(grant);
+    if (grant > granted || checkpoint_moved) {
+      granted = std::max(granted, grant);
       landsim::msg::StepGrant g;
       g.step_max(granted);
       g.stop(false);
+      checkpoints.fill(g);
       grants.write(g);
     }
     if (!o.quiet && Clock::now() >= next_report) {
@@ -292,11 +300,12 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
           long now_slowest = last_step + 1;
           for (const auto& [id, pr] : progress)
             if (!pr.ended) now_slowest = std::min(now_slowest, pr.step);
-          return now_slowest > slowest;
+          return now_slowest > slowest || checkpoints.due();
         },
         std::chrono::milliseconds(o.realtime > 0 ? 5 : 100));
     if (dead()) return fail(failure);
     if (landsim::dds::stop_requested()) return fail("interrupted");
+    if (const auto why = checkpoints.stalled()) return fail(*why);
   }
 
   // 3. The recorder has every frame and every summary is in: stop the services and write the run folder.

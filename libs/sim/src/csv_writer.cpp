@@ -2,8 +2,11 @@
 
 namespace landsim::sim {
 
-CsvWriter::CsvWriter(const std::string& path, bool flush_every_row) : file_(path), flush_every_row_(flush_every_row) {
-  file_.put(header() + "\n");
+CsvWriter::CsvWriter(const std::string& path, bool flush_every_row, bool append)
+    : file_(path, append), flush_every_row_(flush_every_row) {
+  if (append) return;
+  file_.put(header() + "
+");
   file_.flush();
 }
 

@@ -23,9 +23,10 @@ struct ServiceOptions {
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
   std::string run;       // the run id (empty: the run of the domain's orchestrator)
   Role role = Role::plant;  // what the process is in the run's topology
+  std::string resume;    // a checkpoint folder to start from (docs/runtime.md "Checkpoint and resume")
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID]; exits with a usage message on bad
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID] [--resume DIR]; exits with a usage message on bad
 // arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
@@ -54,6 +55,11 @@ class Service {
   const std::string& stop_reason() const { return stop_reason_; }
   // 0, or why the service left on its own: 5 its orchestrator is gone, 6 another process owns its role.
   int exit_code() const { return exit_code_; }
+  // The checkpoint asked for by the latest grant (docs/runtime.md "Checkpoint and resume"): its boundary K (≤ 0: none)
+  // and whether the plant's state at K is written; only with the lock held. checkpointed(K) answers (an event).
+  long long checkpoint() const { return checkpoint_; }
+  bool checkpoint_sealed() const { return sealed_; }
+  void checkpointed(long long boundary) { event(0, boundary, 0.0, "checkpointed", role_name(options_.role)); }
 
  private:
   void take_grants();
@@ -66,6 +72,8 @@ class Service {
   bool stop_ = false;
   std::string stop_reason_;
   int exit_code_ = 0;
+  long long checkpoint_ = 0;
+  bool sealed_ = false;
 };
 
 }  // namespace landsim::dds

@@ -13,8 +13,9 @@ namespace landsim::sim {
 
 class CsvWriter {
  public:
-  // Throws WriteError if the file cannot be created.
-  explicit CsvWriter(const std::string& path, bool flush_every_row = true);
+  // Throws WriteError if the file cannot be created. append: go on after the rows already in the file (a resumed
+  // run: docs/runtime.md "Checkpoint and resume"), no header.
+  explicit CsvWriter(const std::string& path, bool flush_every_row = true, bool append = false);
 
   void write(const Sample& s);
   void flush() { file_.flush(); }

@@ -21,8 +21,9 @@ class WriteError : public std::runtime_error {
 
 class OutputFile {
  public:
-  // Creates (truncates) path; throws WriteError if it cannot.
-  explicit OutputFile(const std::string& path, std::size_t buffer_bytes = 4 << 20);
+  // Creates (truncates) path, or with `append` goes on after what it holds (a resumed run: docs/runtime.md
+  // "Checkpoint and resume"); throws WriteError if it cannot.
+  explicit OutputFile(const std::string& path, bool append = false, std::size_t buffer_bytes = 4 << 20);
   ~OutputFile();  // closes, unchecked: close() first to know
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
