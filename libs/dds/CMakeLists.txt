@@ -1,5 +1,5 @@
 # The one service runtime: the only library that speaks DDS (services/ use it; model libraries never do).
-add_library(landsim_dds src/participant.cpp src/service.cpp src/topology.cpp src/readiness.cpp)
+add_library(landsim_dds src/participant.cpp src/service.cpp src/topology.cpp src/readiness.cpp src/security.cpp)
 target_include_directories(landsim_dds PUBLIC include)
 target_link_libraries(landsim_dds PUBLIC landsim_idl fastrtps PRIVATE CLI11::CLI11)
 target_compile_definitions(landsim_dds PRIVATE

@@ -1,4 +1,5 @@
 add_executable(landsim main.cpp run_folder.cpp processes.cpp launch.cpp distributed.cpp design_report.cpp
-                       flare_zone_report.cpp takeover_report.cpp optimize_command.cpp)
+                       flare_zone_report.cpp takeover_report.cpp optimize_command.cpp
+                       security_command.cpp)
 target_link_libraries(landsim PRIVATE landsim_service_common landsim_sim landsim_trajopt_client CLI11::CLI11 yaml-cpp)
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")

@@ -47,7 +47,10 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
   const std::string option = o.attach ? "--attach" : "--without " + join(o.without, ",");
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
-  const std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string());
+  const std::string secure = o.secure.empty() ? "" : fs::absolute(o.secure).lexically_normal().string();
+  if (!secure.empty()) check_secure_folder(topology, secure);
+  const std::vector<Launch> services =
+      launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), secure);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
   write_manifest(o.out, s, "distributed",
@@ -55,7 +58,7 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& o) {
                   "started elsewhere " + elsewhere_line});
 
   landsim::dds::install_signal_handlers();
-  landsim::dds::Participant p(domain, "orchestrator");
+  landsim::dds::Participant p(domain, "orchestrator", {secure, "orchestrator"});
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);

@@ -19,10 +19,12 @@ struct DistributedOptions {
   double connect_timeout = 30;       // s: for a service started elsewhere to announce ready
   int domain = -1;          // −1: pick a free one
   bool quiet = false;       // no progress lines
+  std::string secure;       // DDS Security with the certificates of this folder (docs/security.md); empty: none
 };
 
 // Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws
-// UsageError (usage_error.hpp) for a bad --without, before anything starts.
+// UsageError (usage_error.hpp) for a bad --without or a --secure folder without a file of the run's identities, before
+// anything starts.
 int run_distributed(const sim::Scenario& s, const DistributedOptions& o);
 
 }  // namespace landsim::orchestrator

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "landsim/dds/security.hpp"
 #include "usage_error.hpp"
 
 namespace landsim::orchestrator {
@@ -39,16 +40,25 @@ std::string Launch::command_line() const {
 }
 
 std::vector<Launch> launches(const landsim::dds::Topology& run, const std::vector<Role>& elsewhere, int domain,
-                             const std::string& scenario, const std::string& out) {
+                             const std::string& scenario, const std::string& out, const std::string& secure) {
   std::vector<Launch> all;
   for (Role role : run.services()) {
     const std::string name = landsim::dds::role_name(role);
     Launch l{role, std::find(elsewhere.begin(), elsewhere.end(), role) != elsewhere.end(), service_path(name),
              {"--domain", std::to_string(domain), "--scenario", scenario, "--name", name}};
     if (role == Role::recorder) l.args.insert(l.args.end(), {"--out", out});
+    if (!secure.empty()) l.args.insert(l.args.end(), {"--secure", secure});
     all.push_back(l);
   }
   return all;
+}
+
+void check_secure_folder(const landsim::dds::Topology& run, const std::string& secure) {
+  try {
+    for (Role role : run.roles()) landsim::dds::security_properties({secure, landsim::dds::role_name(role)});
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::string names(const std::vector<Launch>& launches, bool elsewhere, const std::string& separator) {

@@ -26,9 +26,14 @@ struct Launch {
 std::vector<landsim::dds::Role> started_elsewhere(const landsim::dds::Topology& run,
                                                   const std::vector<std::string>& without, bool attach);
 
-// Every service of the run: `landsim-<role> --domain N --scenario FILE --name <role>`, the recorder's with `--out DIR`.
+// Every service of the run: `landsim-<role> --domain N --scenario FILE --name <role>`, the recorder's with `--out DIR`,
+// each with `--secure DIR` in a secure run (`secure` not empty).
 std::vector<Launch> launches(const landsim::dds::Topology& run, const std::vector<landsim::dds::Role>& elsewhere,
-                             int domain, const std::string& scenario, const std::string& out);
+                             int domain, const std::string& scenario, const std::string& out,
+                             const std::string& secure = "");
+
+// A secure run's folder holds every file of the run's identities (UsageError naming the first missing one).
+void check_secure_folder(const landsim::dds::Topology& run, const std::string& secure);
 
 // The names of the launches started here (or elsewhere), "plant, atmosphere".
 std::string names(const std::vector<Launch>& launches, bool elsewhere, const std::string& separator = ", ");

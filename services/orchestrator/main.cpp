@@ -24,6 +24,7 @@
 #include "distributed.hpp"
 #include "optimize_command.hpp"
 #include "run_folder.hpp"
+#include "security_command.hpp"
 #include "usage_error.hpp"
 
 namespace {
@@ -151,8 +152,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
   run_cmd->add_flag("--quiet", dist.quiet, "no progress lines");
+  run_cmd->add_option("--secure", dist.secure,
+                      "DDS Security: every participant with its role's certificate of this folder, made by "
+                      "deploy/make-certificates (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   orchestrator::OptimizeOptions optimize_options;
   auto* optimize_cmd = orchestrator::add_optimize_command(app, optimize_options);
+  orchestrator::SecurityPermissionsOptions permissions_options;
+  auto* permissions_cmd = orchestrator::add_security_permissions_command(app, permissions_options);
   CLI11_PARSE(app, argc, argv);
   if (dist.attach && dist.domain < 0) {
     std::cerr << "landsim: --attach needs --domain\n";
@@ -169,6 +176,7 @@ int main(int argc, char** argv) {
       return orchestrator::run_distributed(s, dist);
     }
     if (*optimize_cmd) return orchestrator::optimize(optimize_options);
+    if (*permissions_cmd) return orchestrator::security_permissions(permissions_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -32,6 +32,7 @@ struct Options {
   std::string configuration = "approach_flaps20";
   int workers = 2;
   std::string scenario;  // the run this process is part of, for desired_trajectory (empty: none, that kind is refused)
+  std::string secure;    // a secure run's certificates folder (docs/security.md)
 };
 
 Options parse_options(int argc, char** argv) {
@@ -45,6 +46,8 @@ Options parse_options(int argc, char** argv) {
   app.add_option("--workers", o.workers, "threads for the long requests")->check(CLI::Range(1, 64));
   app.add_option("--scenario", o.scenario, "the run's scenario: part of that run, its vehicles' desired_trajectory")
       ->check(CLI::ExistingFile);
+  app.add_option("--secure", o.secure, "DDS Security with the trajopt certificate of the folder (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -65,7 +68,8 @@ int main(int argc, char** argv) try {
       options.scenario.empty() ? std::nullopt : std::optional(sim::load_scenario(options.scenario));
   const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};
   landsim::dds::Service service({.domain = options.domain, .scenario = options.scenario, .name = options.name,
-                                 .out = {}, .vehicles = {}, .role = landsim::dds::Role::trajopt});
+                                 .out = {}, .vehicles = {}, .secure = options.secure,
+                                 .role = landsim::dds::Role::trajopt});
   landsim::dds::Participant& participant = service.participant();
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
   landsim::dds::Writer<landsim::msg::OptimizationReply> replies(participant);

@@ -26,3 +26,7 @@ target_link_libraries(test_interop PRIVATE landsim_dds)
 landsim_integration_test(test_trajopt test_trajopt.cpp)
 target_link_libraries(test_trajopt PRIVATE landsim_trajopt_client landsim_guidance)
 add_dependencies(test_trajopt landsim-trajopt)
+# DDS Security (issue 12, docs/security.md): `landsim run --secure` with deploy/make-certificates' folder.
+landsim_integration_test(test_secure test_secure.cpp)
+target_link_libraries(test_secure PRIVATE landsim_dds)
+add_dependencies(test_secure landsim-cyclone-consumer landsim-cyclone-autopilot)

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "landsim/dds/security.hpp"
+
 namespace landsim::dds {
 namespace fdds = eprosima::fastdds::dds;
 
@@ -48,18 +50,25 @@ int reserve_domain() {
   throw std::runtime_error("no free DDS domain id (every lock /tmp/landsim-domain-*.lock is held)");
 }
 
-Participant::Participant(int domain, const std::string& name) : name_(name), domain_(domain) {
+Participant::Participant(int domain, const std::string& name, const Security& security) : name_(name), domain_(domain) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   static std::once_flag loaded;
   std::call_once(loaded, [&] {
     if (factory->load_XML_profiles_file(profile_file()) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("cannot load the DDS profile '" + profile_file() + "'");
   });
-  // Only the project's loopback profile: a participant never falls back on the vendor's default transports.
-  participant_ = factory->create_participant_with_profile(domain, "landsim");
+  // Only the project's loopback profile: a participant never falls back on the vendor's default transports. A secure
+  // run's participant has the security plugins' properties on top of it (security.hpp).
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("landsim", qos) != ReturnCode_t::RETCODE_OK)
+    throw std::runtime_error("no participant profile 'landsim' in " + profile_file());
+  if (!security.dir.empty())
+    for (const auto& [property, value] : security_properties(security)) qos.properties().properties().emplace_back(property, value);
+  participant_ = factory->create_participant(domain, qos);
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
-                             " with profile 'landsim' of " + profile_file());
+                             " with profile 'landsim' of " + profile_file() +
+                             (security.dir.empty() ? "" : " and the identity '" + security.identity + "' of --secure " + security.dir));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher/subscriber");

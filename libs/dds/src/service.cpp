@@ -18,6 +18,8 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
   app.add_option("--name", o.name, "name in events and messages");
   app.add_option("--out", o.out, "the run folder");
   app.add_option("--vehicles", o.vehicles, "vehicle ids served by this process, comma-separated (default: all)");
+  app.add_option("--secure", o.secure, "DDS Security with this role's certificate of the folder (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,7 +29,7 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
 }
 
 Service::Service(const ServiceOptions& options)
-    : options_(options), participant_(options.domain, options.name), grants_(participant_), events_(participant_) {
+    : options_(options), participant_(options.domain, options.name, {options.secure, role_name(options.role)}), grants_(participant_), events_(participant_) {
   install_signal_handlers();
 }
 

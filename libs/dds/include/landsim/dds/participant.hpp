@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "landsim/dds/endpoint.hpp"
+#include "landsim/dds/security.hpp"
 #include "landsim/dds/topics.hpp"
 
 namespace landsim::dds {
@@ -36,7 +37,8 @@ int reserve_domain();
 
 class Participant {
  public:
-  Participant(int domain, const std::string& name);
+  // With a Security's folder: authenticated, access-controlled and encrypted as its identity (security.hpp).
+  Participant(int domain, const std::string& name, const Security& security = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -19,10 +19,11 @@ struct ServiceOptions {
   std::string name;      // the process's name in events and messages
   std::string out;       // the run folder (for the services that write files)
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
+  std::string secure;    // a secure run's certificates folder (docs/security.md); empty: no DDS Security
   Role role = Role::plant;  // what the process is in the run's topology
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2]; exits with a usage message on bad
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--secure DIR]; exits with a usage message on bad
 // arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
