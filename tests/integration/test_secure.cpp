@@ -111,10 +111,12 @@ TEST(Secure, ARunGivesTheUnsecuredHistoriesAndACycloneConsumerWithItsCertificate
   setenv("CYCLONEDDS_URI", cyclone_uri_as("consumer").c_str(), 1);
   Process consumer = start({bin("landsim-cyclone-consumer"), std::to_string(domain), dir + "/cyclone.csv", "3", "90"},
                            dir + "/cyclone.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   std::string out;
-  // Paced (3x real time), so that the consumer's handshake with each participant is over well before the end.
+  // Paced at real time: readiness does not wait for an external reader, and its handshakes with the run's
+  // participants (Cyclone and Fast DDS, secured) take seconds on a loaded machine.
   ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/run", "--domain", std::to_string(domain), "--secure",
-                 certificates(), "--realtime", "3", "--quiet"},
+                 certificates(), "--realtime", "1", "--quiet"},
                 &out, dir),
             0)
       << out;
