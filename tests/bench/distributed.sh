@@ -11,11 +11,11 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'kill $pong 2>/dev/null || true; rm -rf "$work"' EXIT
 
-# The wall time of `landsim run FILE --out DIR ARGS…` (its first line: "… (distributed, …, 1.23 s wall, …").
+# The wall time of `landsim run FILE --out DIR ARGS…` (its line "… (distributed, …, 1.23 s wall, …").
 wall_of() {
   local file=$1 out=$2
   shift 2
-  "$bin/landsim" run "$file" --out "$out" --quiet "$@" | head -1 | sed -E 's/.* ([0-9.]+) s wall.*/\1/'
+  "$bin/landsim" run "$file" --out "$out" --quiet "$@" | sed -nE 's/.* ([0-9.]+) s wall.*/\1/p'
 }
 LANDSIM=$bin/landsim "$src/deploy/make-certificates" "$work/certificates" > /dev/null
 # The secure run's wall time against the plain one's: seconds, ratio and extra time per frame.
