@@ -60,7 +60,10 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
   const std::string run_id = new_run_id(o.out);
-  std::vector<Launch> services = launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id);
+  const std::string secure = o.secure.empty() ? "" : fs::absolute(o.secure).lexically_normal().string();
+  if (!secure.empty()) check_secure_folder(topology, secure);
+  std::vector<Launch> services =
+      launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id, secure);
   RunCheckpoints checkpoints(s, o, topology);
   checkpoints.add_arguments(services);
   fs::create_directories(o.out);
@@ -70,7 +73,8 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
                   "started elsewhere " + elsewhere_line});
 
   landsim::dds::install_signal_handlers();
-  landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id));
+  landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id),
+                              {secure, "orchestrator"});
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);

@@ -24,10 +24,12 @@ struct DistributedOptions {
   double checkpoint_every = 0;
   int restart_failed = 0;
   long resume_from = 0;
+  std::string secure;       // DDS Security with the certificates of this folder (docs/security.md); empty: none
 };
 
 // Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws
-// UsageError (usage_error.hpp) for a bad --without, before anything starts.
+// UsageError (usage_error.hpp) for a bad --without or a --secure folder without a file of the run's identities, before
+// anything starts.
 int run_distributed(const sim::Scenario& s, const DistributedOptions& o);
 // One attempt of it, from o.resume_from (resume_command.cpp restarts it); service_died: it ended on a dead service.
 int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died);

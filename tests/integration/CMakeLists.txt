@@ -33,3 +33,7 @@ add_dependencies(test_trajopt landsim-trajopt)
 # Trustworthy runs (issue 12): liveness, the orchestrator's end, intruders on a run's domain.
 landsim_integration_test(test_liveness test_liveness.cpp)
 target_link_libraries(test_liveness PRIVATE landsim_dds)
+# DDS Security (issue 12, docs/security.md): `landsim run --secure` with deploy/make-certificates' folder.
+landsim_integration_test(test_secure test_secure.cpp)
+target_link_libraries(test_secure PRIVATE landsim_dds)
+add_dependencies(test_secure landsim-cyclone-consumer landsim-cyclone-autopilot)

@@ -13,6 +13,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "landsim/dds/security.hpp"
+
 namespace landsim::dds {
 namespace fdds = eprosima::fastdds::dds;
 
@@ -84,9 +86,10 @@ class Participant::Listener : public fdds::DomainParticipantListener {
   Participant& p_;
 };
 
-Participant::Participant(int domain, const std::string& name) : Participant(domain, Member::me(std::nullopt, name, "")) {}
+Participant::Participant(int domain, const std::string& name, const Security& security)
+    : Participant(domain, Member::me(std::nullopt, name, ""), security) {}
 
-Participant::Participant(int domain, const Member& me)
+Participant::Participant(int domain, const Member& me, const Security& security)
     : name_(me.name), domain_(domain), roster_(me), listener_(std::make_unique<Listener>(*this)) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   static std::once_flag loaded;
@@ -94,16 +97,20 @@ Participant::Participant(int domain, const Member& me)
     if (factory->load_XML_profiles_file(profile_file()) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error("cannot load the DDS profile '" + profile_file() + "'");
   });
-  // Only the project's loopback profile: a participant never falls back on the vendor's default transports.
+  // Only the project's loopback profile: a participant never falls back on the vendor's default transports. A secure
+  // run's participant has the security plugins' properties on top of it (security.hpp).
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile("landsim", qos) != ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("no participant profile 'landsim' in " + profile_file());
   qos.name(me.name.substr(0, 200));
   qos.user_data().data_vec(user_data(me));
+  if (!security.dir.empty())
+    for (const auto& [property, value] : security_properties(security)) qos.properties().properties().emplace_back(property, value);
   participant_ = factory->create_participant(domain, qos, listener_.get(), fdds::StatusMask::none());
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
-                             " with profile 'landsim' of " + profile_file());
+                             " with profile 'landsim' of " + profile_file() +
+                             (security.dir.empty() ? "" : " and the identity '" + security.identity + "' of --secure " + security.dir));
   {
     std::lock_guard<std::mutex> lock(mutex_);
     roster_.set_self(participant_id(participant_->guid().guidPrefix));

@@ -20,6 +20,8 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
   app.add_option("--vehicles", o.vehicles, "vehicle ids served by this process, comma-separated (default: all)");
   app.add_option("--run", o.run, "the run id (default: the run of the domain's orchestrator)");
   app.add_option("--resume", o.resume, "start from this checkpoint folder (RUN/checkpoints/K)")->check(CLI::ExistingDirectory);
+  app.add_option("--secure", o.secure, "DDS Security with this role's certificate of the folder (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,7 +32,8 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
 
 Service::Service(const ServiceOptions& options)
     : options_(options),
-      participant_(options.domain, Member::me(options.role, options.name, options.run, options.vehicles)),
+      participant_(options.domain, Member::me(options.role, options.name, options.run, options.vehicles),
+                   {options.secure, role_name(options.role)}),
       grants_(participant_),
       events_(participant_) {
   install_signal_handlers();

@@ -22,6 +22,7 @@
 #include "landsim/dds/endpoint.hpp"
 #include "landsim/dds/member.hpp"
 #include "landsim/dds/roster.hpp"
+#include "landsim/dds/security.hpp"
 #include "landsim/dds/topics.hpp"
 
 namespace landsim::dds {
@@ -41,10 +42,11 @@ int reserve_domain();
 
 class Participant {
  public:
-  // A process of a run (or a tool: a Member without a role).
-  Participant(int domain, const Member& me);
+  // A process of a run (or a tool: a Member without a role); with a Security's folder: authenticated,
+  // access-controlled and encrypted as its identity (security.hpp).
+  Participant(int domain, const Member& me, const Security& security = {});
   // A tool's participant: no role, no run (it reads; what it writes on the run's topics is refused).
-  Participant(int domain, const std::string& name);
+  Participant(int domain, const std::string& name, const Security& security = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

@@ -22,12 +22,13 @@ struct ServiceOptions {
   std::string out;       // the run folder (for the services that write files)
   std::string vehicles;  // the vehicle ids this process serves, "1,2" (empty: all)
   std::string run;       // the run id (empty: the run of the domain's orchestrator)
+  std::string secure;    // a secure run's certificates folder (docs/security.md); empty: no DDS Security
   Role role = Role::plant;  // what the process is in the run's topology
   std::string resume;    // a checkpoint folder to start from (docs/runtime.md "Checkpoint and resume")
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID] [--resume DIR]; exits with a usage message on bad
-// arguments. `role` is the service's role name (topology.hpp), and its default --name.
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID] [--resume DIR] [--secure DIR]; exits
+// with a usage message on bad arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
 class Service {
