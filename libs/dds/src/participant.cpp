@@ -153,9 +153,14 @@ fdds::Topic* Participant::topic_for(const char* name, const std::function<fdds::
   return t;
 }
 
-void Participant::attach(const Endpoint* e) { endpoints_.push_back(e); }
+// Under the lock: discovery's thread goes through the endpoints (arrived()) while a service still makes them.
+void Participant::attach(const Endpoint* e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  endpoints_.push_back(e);
+}
 
 void Participant::detach(const Endpoint* e) {
+  std::lock_guard<std::mutex> lock(mutex_);
   endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), e), endpoints_.end());
 }
 
