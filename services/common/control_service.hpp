@@ -5,6 +5,7 @@
 // computes only its own source's controls; the plant's arbitration says which one flies (docs/topic-contract.md).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -51,7 +52,10 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
       }
     for (auto& a : air.pending())
       if (auto it = channels.find(a.vehicle()); it != channels.end() && a.step() >= 0) it->second.inputs.put(a.step(), a);
-    for (auto& s : ship.pending()) ships[s.step()] = s;
+    // The ship's states, while a vehicle still flies (after the last one, nothing would prune them)
+    const bool flying = std::any_of(channels.begin(), channels.end(), [](const auto& c) { return !c.second.done; });
+    for (auto& s : ship.pending())
+      if (flying) ships[s.step()] = s;
     states.pending().clear();
     air.pending().clear();
     ship.pending().clear();
