@@ -5,8 +5,7 @@ namespace landsim::sim {
 CsvWriter::CsvWriter(const std::string& path, bool flush_every_row, bool append)
     : file_(path, append), flush_every_row_(flush_every_row) {
   if (append) return;
-  file_.put(header() + "
-");
+  file_.put(header() + "\n");
   file_.flush();
 }
 
