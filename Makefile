@@ -5,7 +5,10 @@ SCENARIO ?= deploy/scenarios/demo.yaml
 OUT      ?= runs/demo
 PYTHON   ?= /usr/bin/python3   # Debian's, with python3-matplotlib (deploy/install-deps)
 
-.PHONY: deps configure build test demo demo-ship bench clean docs-plots
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_SECONDS ?= 120
+
+.PHONY: deps configure build test demo demo-ship bench clean docs-plots fuzz-build fuzz
 
 deps:
 	deploy/install-deps
@@ -16,8 +19,19 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: build fuzz-build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS)
+
+# The libFuzzer targets (tests/fuzz, docs/scenario-file.md "Fuzzing"): a build of their own with clang, of only the
+# libraries they need; `make fuzz` runs each for FUZZ_SECONDS, keeping its corpus in $(FUZZ_BUILD)/corpus/.
+fuzz-build: deps
+	CC=clang-14 CXX=clang++-14 cmake -S tests/fuzz -B $(FUZZ_BUILD) \
+	  $(if $(shell command -v ccache),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+fuzz: fuzz-build
+	FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS)
 
 demo: build
 	$(BUILD)/bin/landsim run $(SCENARIO) --out $(OUT)

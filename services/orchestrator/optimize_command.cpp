@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,24 +36,35 @@ double number(const std::string& text, const std::string& where) {
 }
 
 Request build_request(const OptimizeOptions& o) {
+  // A name given twice in the file, or twice in --param, is refused (docs/trajopt.md); --param overrides the file.
   std::vector<std::pair<std::string, double>> params;
-  const auto set = [&](const std::string& name, double v) {
+  const auto set = [&](const std::string& name, double v, std::set<std::string>& given, const std::string& where) {
+    if (!given.insert(name).second) throw UsageError(where + ": '" + name + "' given twice");
     for (auto& [n, value] : params)
       if (n == name) return void(value = v);
     params.emplace_back(name, v);
   };
   if (!o.params_file.empty()) {
-    const YAML::Node file = YAML::LoadFile(o.params_file);
+    YAML::Node file;
+    try {
+      file = YAML::LoadFile(o.params_file);
+    } catch (const YAML::Exception& e) {
+      throw UsageError(o.params_file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    }
     if (!file.IsMap()) throw UsageError(o.params_file + ": expected a map of parameter: value");
-    for (const auto& kv : file)
-      set(kv.first.as<std::string>(),
-          number(kv.second.as<std::string>(), o.params_file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
-                                                  kv.first.as<std::string>()));
+    std::set<std::string> in_file;  // yaml-cpp keeps both of a duplicated key
+    for (const auto& kv : file) {
+      const std::string where = o.params_file + ":" + std::to_string(kv.first.Mark().line + 1);
+      if (!kv.first.IsScalar() || !kv.second.IsScalar()) throw UsageError(where + ": expected name: number");
+      const std::string name = kv.first.Scalar();
+      set(name, number(kv.second.Scalar(), where + ": " + name), in_file, where);
+    }
   }
+  std::set<std::string> on_command_line;
   for (const auto& p : o.params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) throw UsageError("--param '" + p + "': expected name=value");
-    set(p.substr(0, eq), number(p.substr(eq + 1), "--param " + p.substr(0, eq)));
+    set(p.substr(0, eq), number(p.substr(eq + 1), "--param " + p.substr(0, eq)), on_command_line, "--param");
   }
   Request q = trajopt::make_request(o.kind, params);
   if (!o.record.empty()) {

@@ -5,9 +5,11 @@ add_library(landsim_trajopt_client client.cpp reply.cpp desired_trajectory_reply
 target_include_directories(landsim_trajopt_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(landsim_trajopt_client PUBLIC landsim_dds landsim_control)
 
-add_executable(landsim-trajopt main.cpp named_parameters.cpp ship_guidance.cpp glideslope_capture.cpp
-                               identify_criterion.cpp desired_trajectory.cpp)
-target_link_libraries(landsim-trajopt PRIVATE landsim_service_common landsim_trajopt_client landsim_sim landsim_guidance
-                                              landsim_optim CLI11::CLI11 Threads::Threads)
+include(checks.cmake)
+
+add_executable(landsim-trajopt main.cpp ship_guidance.cpp glideslope_capture.cpp identify_criterion.cpp
+                               desired_trajectory.cpp)
+target_link_libraries(landsim-trajopt PRIVATE landsim_service_common landsim_trajopt_client landsim_trajopt_checks
+                                              landsim_sim CLI11::CLI11 Threads::Threads)
 target_compile_definitions(landsim-trajopt PRIVATE
   LANDSIM_DEFAULT_AIRCRAFT="${PROJECT_SOURCE_DIR}/deploy/aircraft/b747-100.yaml")

@@ -2,43 +2,20 @@
 // controls on a ControlGrid for tf — libs/optim glideslope_capture + minimize_capture, a progress reply per
 // gradient iteration (J, |Ψ|), then θ and the trajectory.
 #include <array>
-#include <limits>
 
-#include "capture_parameters.hpp"
 #include "landsim/nav/ils.hpp"
 #include "landsim/optim/gradient_method.hpp"
 #include "problems.hpp"
+#include "request_checks.hpp"
 
 namespace landsim::trajopt {
 
-namespace {
-
-// [A] Table 1, point H1 (SPEC §11; the same start as docs/optimization.md's figures).
-State h1() {
-  State x;
-  x << 107.0, -12.38, -1.923, -1.342e-2, -1.992e-2, -1.812e-3, 4.847e-2, -5.855e-2, 2.035e-2, -1.208e4, 862.2, 551.8;
-  return x;
-}
-
-constexpr std::array<const char*, kStateSize> kStateUnits{"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
-                                                          "rad", "rad", "rad", "m",     "m",     "m"};
-
-}  // namespace
-
 Job plan_glideslope_capture(const Request& q, const Models& m) {
   NamedParameters p(q);
-  State x0 = h1();
-  for (int i = 0; i < kStateSize; ++i) x0[i] = p.optional(std::string(kStateNames[i]), x0[i], kStateUnits[i]);
-  const double tf = p.optional("tf", 30.0, "s", {0, 600, true});
-  const int intervals = p.integer("intervals", 10, 1, 200);
-  const optim::CriterionWeights k = criterion_weights(p, optim::CriterionWeights::seed_with_load_penalty());
-  optim::GradientOptions options;
-  options.metric_update = p.integer("quasi_newton", 1, 0, 1) ? optim::Metric::kQuasiNewton : optim::Metric::kFixed;
-  options.max_iterations = p.integer("max_iterations", 300, 0, 100000);
-  const int samples = p.integer("samples", 100, 0, 100000);
-  p.reject_unknown();
+  const CaptureRequest checked = check_glideslope_capture(p);
 
-  return [=, aircraft = m.aircraft, configuration = m.configuration](const Progress& progress) {
+  return [q, checked, aircraft = m.aircraft, configuration = m.configuration](const Progress& progress) {
+    const auto& [x0, tf, intervals, k, options, samples] = checked;
     optim::CaptureProblem problem;
     try {
       problem = optim::glideslope_capture(*aircraft, *configuration, x0, tf, intervals, k);

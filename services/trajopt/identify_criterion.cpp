@@ -1,52 +1,18 @@
 // identify_criterion (SPEC §12, [A] §2): the pilot's weights k1…k7 and multipliers ν from a recorded capture
 // (data: 17 numbers a sample, t, x[12], u[4]) by Rosenbrock's method — libs/optim identify_pilot_criterion.
-#include <cmath>
-
-#include "capture_parameters.hpp"
 #include "landsim/optim/capture.hpp"
 #include "landsim/optim/inverse.hpp"
 #include "problems.hpp"
+#include "request_checks.hpp"
 
 namespace landsim::trajopt {
 
-namespace {
-
-constexpr std::size_t kSampleSize = 1 + kStateSize + kControlSize;
-
-optim::PilotRecord record_of(const Request& q) {
-  const auto& d = q.data();
-  if (d.size() % kSampleSize != 0 || d.size() / kSampleSize < 3)
-    throw RequestError("data: " + std::to_string(d.size()) + " numbers; the record needs 17 a sample (t, x[12], u[4]) "
-                       "and at least 3 samples");
-  optim::PilotRecord rec;
-  for (std::size_t i = 0; i < d.size(); i += kSampleSize) {
-    for (std::size_t j = 0; j < kSampleSize; ++j)
-      if (!std::isfinite(d[i + j]))
-        throw RequestError("data: sample " + std::to_string(i / kSampleSize) + ", column " + std::to_string(j) +
-                           " is not finite");
-    rec.t.push_back(d[i]);
-    rec.x.push_back(Eigen::Map<const State>(&d[i + 1]));
-    rec.u.push_back(Eigen::Map<const Controls>(&d[i + 1 + kStateSize]));
-  }
-  if (rec.t.front() != 0.0) throw RequestError("data: the record must start at t = 0");
-  for (std::size_t i = 1; i < rec.t.size(); ++i)
-    if (!(rec.t[i] > rec.t[i - 1])) throw RequestError("data: t not increasing at sample " + std::to_string(i));
-  return rec;
-}
-
-}  // namespace
-
 Job plan_identify_criterion(const Request& q, const Models& m) {
   NamedParameters p(q);
-  const int intervals = p.integer("intervals", 10, 1, 200);
-  const optim::CriterionWeights guess = criterion_weights(p, optim::CriterionWeights::seed_with_load_penalty());
-  const int fixed = p.integer("fixed", 4, 1, 7);  // the weight that keeps its guess: the scale (k4 = 1, [A])
-  optim::RosenbrockOptions options;
-  options.max_evaluations = p.integer("max_evaluations", 20000, 1, 10000000);
-  p.reject_unknown();
-  const optim::PilotRecord record = record_of(q);
+  const IdentifyRequest checked = check_identify_criterion(p, q.data());
 
-  return [=, aircraft = m.aircraft, configuration = m.configuration](const Progress&) {
+  return [q, checked, aircraft = m.aircraft, configuration = m.configuration](const Progress&) {
+    const auto& [intervals, guess, fixed, options, record] = checked;
     optim::InverseProblem ip;
     ip.aircraft = aircraft;
     ip.configuration = configuration;

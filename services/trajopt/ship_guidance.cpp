@@ -1,48 +1,17 @@
 // ship_guidance (SPEC §14, [S]): the request's physical problem → guidance::min_time_program → the bank program
 // in seconds and radians, its normalised durations verbatim, and the trajectory relative to the line.
-#include <cmath>
-#include <limits>
-#include <numbers>
-
 #include "landsim/guidance/min_time_guidance.hpp"
 #include "landsim/guidance/program_simulation.hpp"
-#include "named_parameters.hpp"
 #include "problems.hpp"
+#include "request_checks.hpp"
 
 namespace landsim::trajopt {
 
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-guidance::GuidanceProblem guidance_problem(NamedParameters& p) {
-  guidance::GuidanceProblem g;
-  g.lateral_offset = p.required("z0", "m");
-  g.heading = p.required("psi0", "rad");
-  g.along_offset = p.optional("x0", 0.0, "m");
-  g.airspeed = p.required("airspeed", "m/s", {0, kInf, true});
-  g.bank_limit = p.required("bank_limit", "rad", {0, std::numbers::pi / 2, true});
-  g.on_line.ship_along = p.optional("ship_along", 0.0, "m/s");
-  g.on_line.ship_across = p.optional("ship_across", 0.0, "m/s");
-  g.on_line.wind_along = p.optional("wind_along", 0.0, "m/s");
-  g.on_line.wind_across = p.optional("wind_across", 0.0, "m/s");
-  g.along_limit = p.optional("along_limit", kInf, "m", {0, kInf, true, true});
-  g.gravity = p.optional("gravity", kGravity, "m/s^2", {0, kInf, true});
-  // [S] (3): the line can be held only if the crosswind relative to the ship is below the airspeed.
-  const double cross = g.on_line.wind_across - g.on_line.ship_across;
-  if (!(std::abs(cross) < g.airspeed))
-    throw RequestError("parameters 'wind_across' - 'ship_across' (m/s): |" + std::to_string(cross) +
-                       "| is not below 'airspeed' " + std::to_string(g.airspeed) + ": the line cannot be held (SPEC §14)");
-  return g;
-}
-
-}  // namespace
-
 Reply answer_ship_guidance(const Request& q) {
   NamedParameters p(q);
-  const guidance::GuidanceProblem g = guidance_problem(p);
-  const int samples = p.integer("samples", 50, 0, 100000);
-  p.reject_unknown();
+  const ShipGuidanceRequest checked = check_ship_guidance(p);
+  const guidance::GuidanceProblem& g = checked.problem;
+  const int samples = checked.samples;
 
   const guidance::NormalisedProblem n = guidance::normalise(g);
   const guidance::BankProgram program = guidance::min_time_program(n);

@@ -12,6 +12,8 @@ endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
+# Issue 12: bad input refused by `landsim run` before any process starts.
+landsim_integration_test(test_bad_input test_bad_input.cpp)
 landsim_integration_test(test_interop test_interop.cpp)
 # docs/topic-contract.md: a service of the run replaced by one started by hand.
 landsim_integration_test(test_swap test_swap.cpp)

@@ -16,7 +16,7 @@ landsim_unit_test(test_airframe airframe/test_trim.cpp airframe/test_modes.cpp a
 landsim_unit_test(test_sim sim/test_aircraft_file.cpp sim/test_scenario.cpp sim/test_runner.cpp sim/test_autoland.cpp
                   sim/test_touchdown_evaluation.cpp sim/test_flare_zone.cpp
                   sim/test_takeover.cpp sim/test_ship_approach.cpp sim/test_deck_landing.cpp
-                  sim/test_anthropocentric_capture.cpp sim/test_desired_trajectory.cpp)
+                  sim/test_anthropocentric_capture.cpp sim/test_desired_trajectory.cpp sim/test_input_limits.cpp)
 landsim_unit_test(test_control control/test_holds.cpp control/test_longitudinal_design.cpp control/test_roll_design.cpp
                   control/test_aircraft_design.cpp control/test_localizer_turn.cpp
                   control/test_trajectory_autopilot.cpp control/test_roll_channel.cpp
@@ -54,6 +54,8 @@ landsim_library_tool(pilot_identification_report landsim_pilot pilot/pilot_ident
 landsim_unit_test(test_optim optim/test_rosenbrock.cpp optim/test_capture_gradient.cpp optim/test_capture_h1.cpp
                   optim/test_inverse.cpp)
 target_link_libraries(test_optim PRIVATE landsim_optim)
+# services/trajopt/request_checks.hpp: trajopt's requests refused naming the parameter (issue 12).
+landsim_library_test(test_trajopt_checks landsim_trajopt_checks services/test_request_checks.cpp)
 # services/common/messages.hpp: the topic samples to the libraries' types and back.
 add_executable(test_messages services/test_messages.cpp)
 target_link_libraries(test_messages PRIVATE landsim_service_common GTest::gtest_main)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "candidates.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 using detail::Candidate;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kMaxCandidates = 48;
+constexpr int kMaxFinalHeadings = 400;  // ψ_П + 2πn of the two-turn search: ~1 ms each
 
 struct CandidateList {
   std::array<Candidate, kMaxCandidates> items;
@@ -44,8 +46,16 @@ void add_two_turns(const NormalisedProblem& q, bool mirror, CandidateList& out) 
   // Without a bound yet, look two circles either way beyond the nearest final heading.
   const double bound = std::isfinite(out.best) ? out.best : (std::abs(q.start.psi - q.line_heading) + 4 * kTwoPi) / k;
   // τ_m ≥ |ψ_f − ψ0|/tg γ0.
-  const int n_lo = static_cast<int>(std::ceil((q.start.psi - q.line_heading - k * bound) / kTwoPi));
-  const int n_hi = static_cast<int>(std::floor((q.start.psi - q.line_heading + k * bound) / kTwoPi));
+  const double lo = std::ceil((q.start.psi - q.line_heading - k * bound) / kTwoPi);
+  const double hi = std::floor((q.start.psi - q.line_heading + k * bound) / kTwoPi);
+  // A bounded search (issue 12: near γ0 = π/2, or far from the line, the final headings number millions): refused
+  // rather than searched for minutes.
+  if (!(hi - lo <= kMaxFinalHeadings))
+    throw std::invalid_argument("guidance: more than " + std::to_string(kMaxFinalHeadings) +
+                                " final headings to search (the line too far for the turn rate, or the bank too close "
+                                "to 90 deg)");
+  const int n_lo = static_cast<int>(lo);
+  const int n_hi = static_cast<int>(hi);
   for (int n = n_lo; n <= n_hi; ++n) {
     const double limit = std::isfinite(out.best) ? out.best : bound;
     if (auto c = detail::two_turns(q, n, -std::numeric_limits<double>::infinity(), limit))

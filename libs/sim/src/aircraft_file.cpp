@@ -1,9 +1,14 @@
 #include "landsim/sim/aircraft_file.hpp"
 
+#include <numbers>
+
 #include "fields.hpp"
 
 namespace landsim::sim {
 namespace {
+
+constexpr double kMaxAirspeed = 340;               // m/s
+constexpr double kRightAngle = std::numbers::pi / 2;  // rad
 
 airframe::Coefficients read_coefficients(Fields f) {
   airframe::Coefficients c;
@@ -43,10 +48,7 @@ airframe::Coefficients read_coefficients(Fields f) {
   return c;
 }
 
-}  // namespace
-
-airframe::Aircraft load_aircraft(const std::string& file) {
-  Fields root = load_yaml(file);
+airframe::Aircraft read_aircraft(Fields root) {
   airframe::Aircraft ac;
   ac.name = root.text("name");
   root.text_or("source", "");
@@ -88,6 +90,11 @@ airframe::Aircraft load_aircraft(const std::string& file) {
   v.airspeed_max = validity.positive("airspeed_max", Dimension::kSpeed);
   if (!(v.alpha_min < v.alpha_max)) throw validity.error("alpha_max", "must exceed alpha_min");
   if (!(v.airspeed_min < v.airspeed_max)) throw validity.error("airspeed_max", "must exceed airspeed_min");
+  // Physical limits (docs/aircraft-file.md): the model has no compressibility, no post-stall data.
+  if (v.airspeed_max > kMaxAirspeed) throw validity.error("airspeed_max", "must be at most 340 m/s (Mach 1 at sea level)");
+  if (v.alpha_min < -kRightAngle || v.alpha_max > kRightAngle)
+    throw validity.error(v.alpha_min < -kRightAngle ? "alpha_min" : "alpha_max", "must be within ±90 deg");
+  if (v.beta_max >= kRightAngle) throw validity.error("beta_max", "must be below 90 deg");
   validity.finish();
 
   Fields configs = root.child("configurations");
@@ -107,6 +114,14 @@ airframe::Aircraft load_aircraft(const std::string& file) {
   configs.finish();
   root.finish();
   return ac;
+}
+
+}  // namespace
+
+airframe::Aircraft load_aircraft(const std::string& file) { return read_aircraft(load_yaml(file)); }
+
+airframe::Aircraft parse_aircraft(const std::string& text, const std::string& file) {
+  return read_aircraft(parse_yaml(text, file));
 }
 
 }  // namespace landsim::sim

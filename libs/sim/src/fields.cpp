@@ -1,6 +1,11 @@
 #include "fields.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <utility>
 
 namespace landsim::sim {
@@ -114,13 +119,144 @@ void Fields::finish() const {
   }
 }
 
-Fields load_yaml(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, 0, "(file)", "cannot be opened");
+namespace {
+
+// The first byte offset in `s` that does not start a valid UTF-8 sequence (RFC 3629: no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos.
+std::size_t invalid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    const std::size_t n = (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : 0;  // continuation bytes
+    if (n == 0 || i + n >= s.size()) return i;
+    std::uint32_t code = c & (0x3Fu >> n);
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if ((b >> 6) != 0x2) return i;
+      code = (code << 6) | (b & 0x3Fu);
+    }
+    static constexpr std::uint32_t kLowest[] = {0, 0x80, 0x800, 0x10000};
+    if (code < kLowest[n] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
+    i += n + 1;
+  }
+  return std::string::npos;
+}
+
+// What yaml-cpp's tree hides (DESIGN "Behaviour under trouble": refused, never guessed): a key given twice in one
+// mapping (yaml-cpp keeps both and a lookup finds the first), a key that is not a plain word, text that is not
+// UTF-8 — found on the parser's events, which see every key once (an alias is not expanded, so no cycle and no
+// blow-up), each with its line and the field's path as Fields names it.
+class KeyCheck : public YAML::EventHandler {
+ public:
+  explicit KeyCheck(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { leaf(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { leaf(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    leaf(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(mark, false);
+  }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(mark, true);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Level {
+    bool map;
+    std::string path;
+    std::set<std::string> keys;
+    std::string key;        // the current value's key (map)
+    bool at_key = true;     // the next node is a key (map)
+    std::size_t index = 0;  // the next item's index (sequence)
+  };
+
+  std::string child_path() const {
+    if (levels_.empty()) return "";
+    const Level& l = levels_.back();
+    if (l.map) return l.path.empty() ? l.key : l.path + "." + l.key;
+    return l.path + "[" + std::to_string(l.index) + "]";
+  }
+  // A key, or a value (a scalar, null or alias here; a container at its end) done.
+  bool key_position() const { return !levels_.empty() && levels_.back().map && levels_.back().at_key; }
+  void value_done() {
+    if (levels_.empty()) return;
+    Level& l = levels_.back();
+    if (l.map) l.at_key = true;
+    else ++l.index;
+  }
+  InputError error(const YAML::Mark& mark, const std::string& field, const std::string& message) const {
+    return {file_, mark.line + 1, field.empty() ? "(top level)" : field, message};
+  }
+  void leaf(const YAML::Mark& mark, const std::string* scalar) {
+    if (key_position()) {
+      Level& l = levels_.back();
+      if (!scalar) throw error(mark, l.path, "a key must be a word (not null or an alias)");
+      l.key = *scalar;
+      if (invalid_utf8(*scalar) != std::string::npos) throw error(mark, child_path(), "key is not UTF-8 text");
+      if (!l.keys.insert(*scalar).second) throw error(mark, child_path(), "given twice in the same mapping");
+      l.at_key = false;
+      return;
+    }
+    if (scalar && invalid_utf8(*scalar) != std::string::npos)
+      throw error(mark, child_path(), "is not UTF-8 text (a YAML file must be UTF-8)");
+    value_done();
+  }
+  void open(const YAML::Mark& mark, bool map) {
+    if (key_position()) throw error(mark, levels_.back().path, "a key must be a word (not a list or a mapping)");
+    levels_.push_back({map, child_path(), {}, {}, true, 0});
+  }
+  void close() {
+    levels_.pop_back();
+    value_done();
+  }
+
+  std::string file_;
+  std::vector<Level> levels_;
+};
+
+}  // namespace
+
+std::string read_text(const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) throw std::runtime_error("does not exist");
+  if (std::filesystem::is_directory(status)) throw std::runtime_error("is a folder, not a file");
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) throw std::runtime_error("cannot be read");
+  return text.str();
+}
+
+Fields parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return {YAML::Load(in), file, "", 1};
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    KeyCheck check(file);
+    parser.HandleNextDocument(check);
+    return {YAML::Load(text), file, "", 1};
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line + 1, "(syntax)", e.msg);
+  }
+}
+
+Fields load_yaml(const std::string& file) {
+  try {
+    return parse_yaml(read_text(file), file);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw InputError(file, 0, "(file)", e.what());
   }
 }
 

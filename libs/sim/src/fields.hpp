@@ -47,7 +47,13 @@ class Fields {
   std::set<std::string> used_;
 };
 
-// Loads a YAML file as the root mapping; a syntax error is an InputError at its line.
+// The whole of a file; throws std::runtime_error saying why not ("does not exist", "is a folder, not a file",
+// "cannot be read"), for the caller to name its field.
+std::string read_text(const std::string& file);
+// YAML text (named `file` in messages) as the root mapping. Refused with an InputError at its line: a syntax error,
+// a key given twice in one mapping, a key that is not a word, text that is not UTF-8.
+Fields parse_yaml(const std::string& text, const std::string& file);
+// read_text + parse_yaml; a file that cannot be read is an InputError of field '(file)'.
 Fields load_yaml(const std::string& file);
 
 }  // namespace landsim::sim

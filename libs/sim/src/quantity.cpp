@@ -91,7 +91,9 @@ Parsed parse_quantity(std::string_view text, Dimension d) {
     if (u.dimension != d)
       return {std::nullopt, "unit '" + std::string(unit) + "' is " + std::string(dimension_name(u.dimension)) +
                                 ", expected " + std::string(dimension_name(d)) + " (" + std::string(units_of(d)) + ")"};
-    return {number * u.to_si, {}};
+    const double si = number * u.to_si;
+    if (!std::isfinite(si)) return {std::nullopt, "'" + s + "' is not a finite number in SI units"};
+    return {si, {}};
   }
   return {std::nullopt, "unknown unit '" + std::string(unit) + "' (expected " + std::string(dimension_name(d)) + ": " +
                             std::string(units_of(d)) + ")"};

@@ -1,7 +1,10 @@
 #include "landsim/sim/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
+#include "landsim/airframe/touchdown.hpp"
 #include "landsim/core/units.hpp"
 #include "landsim/ship/deck_axes.hpp"
 #include "landsim/sim/aircraft_file.hpp"
@@ -10,6 +13,39 @@
 
 namespace landsim::sim {
 namespace {
+
+// Limits of what can be flown (docs/scenario-file.md "Physical limits"): refused in `validate`, before anything runs.
+constexpr double kShortestFrame = 1e-6;   // s
+constexpr double kLongestFrame = 0.1;     // s: the airframe's short-period dynamics
+constexpr double kLongestRun = 86400;     // s: one day
+constexpr double kMaxSeed = 9007199254740992.0;  // 2^53: every whole number up to it is a double
+constexpr int kMaxModes = 4096;           // Dryden's sum of sinusoids
+constexpr int kMaxOutputEvery = 1000000;  // frames
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A speed flown or held (a trim, an autopilot's, an autoland's, the pilot's, the ship approach's) lies in the
+// aircraft file's validity range: beyond it the airframe's data mean nothing (SPEC §1, docs/aircraft-file.md).
+double airspeed_in_envelope(Fields& f, const std::string& key, const airframe::Aircraft& ac) {
+  const double v = f.quantity(key, Dimension::kSpeed);
+  const auto& e = ac.validity;
+  if (!(v >= e.airspeed_min && v <= e.airspeed_max))
+    throw f.error(key, number_text(v) + " m/s is outside the aircraft's envelope " + number_text(e.airspeed_min) +
+                           "…" + number_text(e.airspeed_max) + " m/s (its validity: airspeed_min, airspeed_max)");
+  return v;
+}
+
+// A whole number in [low, high] (a seed, a count).
+double whole_number(Fields& f, const std::string& key, double value, double low, double high, const std::string& what) {
+  if (!(value >= low && value <= high) || value != std::floor(value))
+    throw f.error(key, "must be " + what + " (" + number_text(low) + "…" + number_text(high) + "), got " +
+                           number_text(value));
+  return value;
+}
 
 Controls read_controls(Fields f, bool angles_required) {
   Controls u;
@@ -57,10 +93,9 @@ atmosphere::Atmosphere read_atmosphere(Fields f, double runway_heading) {
       const auto level = t.choice("intensity", {"light", "moderate", "severe"}, "light");
       w20 = (level == "light" ? 15.0 : level == "moderate" ? 30.0 : 45.0) * units::kKnot;  // MIL-F-8785C
     }
-    const double seed = t.quantity("seed", Dimension::kNone);
-    if (seed < 0 || seed != std::floor(seed)) throw t.error("seed", "must be a non-negative integer");
-    const double modes = t.quantity_or("modes", Dimension::kNone, 256);
-    if (modes < 1 || modes != std::floor(modes)) throw t.error("modes", "must be a positive integer");
+    const double seed = whole_number(t, "seed", t.quantity("seed", Dimension::kNone), 0, kMaxSeed, "a whole number");
+    const double modes =
+        whole_number(t, "modes", t.quantity_or("modes", Dimension::kNone, 256), 1, kMaxModes, "a whole number");
     t.finish();
     turbulence.emplace(static_cast<std::uint64_t>(seed), w20, static_cast<int>(modes));
   }
@@ -117,12 +152,12 @@ ControlScript read_script(Fields& parent) {
   return script;
 }
 
-control::HoldTargets read_autopilot(Fields a) {
+control::HoldTargets read_autopilot(Fields a, const airframe::Aircraft& ac) {
   control::HoldTargets t;
-  if (a.has("altitude")) t.altitude = a.quantity("altitude", Dimension::kLength);
+  if (a.has("altitude")) t.altitude = a.positive("altitude", Dimension::kLength);  // above the ground
   if (a.has("pitch")) t.pitch = a.quantity("pitch", Dimension::kAngle);
   if (t.altitude && t.pitch) throw a.error("pitch", "give either 'altitude' or 'pitch'");
-  if (a.has("airspeed")) t.airspeed = a.positive("airspeed", Dimension::kSpeed);
+  if (a.has("airspeed")) t.airspeed = airspeed_in_envelope(a, "airspeed", ac);
   if (a.has("heading")) t.heading = a.quantity("heading", Dimension::kAngle);
   if (a.has("bank")) t.bank = a.quantity("bank", Dimension::kAngle);
   if (t.heading && t.bank) throw a.error("bank", "give either 'heading' or 'bank'");
@@ -141,11 +176,11 @@ control::FlareThrust read_flare_thrust(Fields& f) {
 
 // The automatic landing of SPEC §5–§7 (docs/scenario-file.md): the vectoring heading relative to the runway, the
 // altitude held until the glideslope, the approach speed, the flare height.
-control::AutolandSettings read_autoland(Fields a) {
+control::AutolandSettings read_autoland(Fields a, const airframe::Aircraft& ac) {
   control::AutolandSettings s;
   s.vectoring_heading = a.quantity("vectoring_heading", Dimension::kAngle);
   s.altitude = a.positive("altitude", Dimension::kLength);
-  s.approach_speed = a.positive("airspeed", Dimension::kSpeed);
+  s.approach_speed = airspeed_in_envelope(a, "airspeed", ac);
   if (a.has("flare_height")) s.flare.height = a.positive("flare_height", Dimension::kLength);
   s.flare.thrust = read_flare_thrust(a);
   a.finish();
@@ -170,7 +205,7 @@ pilot::CompensatoryParameters read_compensatory(Fields f, const pilot::Parameter
 
 
 // The modelled pilot (SPEC §9, §10; docs/pilot-landing.md): every key optional, defaults in PilotSettings.
-pilot::PilotSettings read_pilot(Fields f) {
+pilot::PilotSettings read_pilot(Fields f, const airframe::Aircraft& ac) {
   pilot::PilotSettings p;
   if (f.has("glideslope"))
     p.glideslope = read_compensatory(f.child("glideslope"), pilot::kGlideslopeRanges, "glideslope pilot", p.glideslope);
@@ -179,7 +214,7 @@ pilot::PilotSettings read_pilot(Fields f) {
     p.lateral = read_compensatory(f.child("lateral"), pilot::kLateralRanges, "lateral pilot", p.lateral);
   p.flare_law.height = f.has("flare_height") ? f.positive("flare_height", Dimension::kLength) : p.flare_law.height;
   p.flare_law.thrust = read_flare_thrust(f);
-  p.approach_speed = f.has("airspeed") ? f.positive("airspeed", Dimension::kSpeed) : p.approach_speed;
+  p.approach_speed = f.has("airspeed") ? airspeed_in_envelope(f, "airspeed", ac) : p.approach_speed;
   f.finish();
   return p;
 }
@@ -208,10 +243,10 @@ void read_initial(Fields initial, const Scenario& s, Vehicle& v) {
   if (initial.has("trim")) {
     Fields t = initial.child("trim");
     airframe::TrimRequest req;
-    req.airspeed = t.positive("airspeed", Dimension::kSpeed);
+    req.airspeed = airspeed_in_envelope(t, "airspeed", s.aircraft);
     req.flight_path = t.quantity_or("flight_path", Dimension::kAngle, 0.0);
     req.flight_path_over_ground = t.choice("flight_path_reference", {"air", "ground"}, "air") == "ground";
-    req.height = t.quantity("height", Dimension::kLength);
+    req.height = t.positive("height", Dimension::kLength);  // above the ground: the gear is checked below
     req.x = t.quantity_or("x", Dimension::kLength, 0.0);
     req.z = t.quantity_or("z", Dimension::kLength, 0.0);
     if (t.has("track") && t.has("heading")) throw t.error("track", "give either 'track' or 'heading'");
@@ -232,6 +267,12 @@ void read_initial(Fields initial, const Scenario& s, Vehicle& v) {
     v.initial_state = read_state(initial.child("state"));
     v.initial_controls = read_controls(initial.child("controls"), true);
   }
+  // In flight: the main gear above the ground (runway) or the deck plane (Yg = 0 of the landing's axes, the deck at
+  // height 0) — a start below it flies underground (issue 12).
+  const double gear = airframe::main_gear_height(v.initial_state, s.aircraft);
+  if (!(gear > 0))
+    throw initial.error(initial.has("trim") ? "trim" : "state",
+                        "the main gear starts " + number_text(-gear) + " m below the ground: give a height above it");
   initial.finish();
 }
 
@@ -289,8 +330,11 @@ const Vehicle& Scenario::vehicle(int id) const {
   throw std::out_of_range("scenario has no vehicle " + std::to_string(id));
 }
 
-Scenario load_scenario(const std::string& file) {
-  Fields root = load_yaml(file);
+namespace {
+
+// The whole scenario from its root mapping (a file's or a text's).
+Scenario read_scenario(Fields root) {
+  const std::string file = root.file();
   Scenario s;
   s.file = file;
   root.text_or("description", "");
@@ -299,12 +343,17 @@ Scenario load_scenario(const std::string& file) {
   std::filesystem::path ap(aircraft);
   if (ap.is_relative()) ap = std::filesystem::path(file).parent_path() / ap;
   s.aircraft_file = ap.lexically_normal().string();
-  if (!std::filesystem::exists(s.aircraft_file))
-    throw root.error("aircraft", "file '" + s.aircraft_file + "' does not exist");
-  s.aircraft = load_aircraft(s.aircraft_file);
+  std::string aircraft_text;
+  try {
+    aircraft_text = read_text(s.aircraft_file);
+  } catch (const std::runtime_error& e) {
+    throw root.error("aircraft", "'" + s.aircraft_file + "' " + e.what());
+  }
+  s.aircraft = parse_aircraft(aircraft_text, s.aircraft_file);
 
   s.frame = root.positive("frame", Dimension::kTime);
-  if (s.frame > 0.1) throw root.error("frame", "must be at most 0.1 s for the airframe's short-period dynamics");
+  if (s.frame > kLongestFrame) throw root.error("frame", "must be at most 0.1 s for the airframe's short-period dynamics");
+  if (s.frame < kShortestFrame) throw root.error("frame", "must be at least 1 µs (1e-6 s)");
   s.runway_heading = root.quantity_or("runway_heading", Dimension::kAngle, 0.0);
   if (root.has("model")) {
     Fields m = root.child("model");
@@ -330,7 +379,7 @@ Scenario load_scenario(const std::string& file) {
     check_config(f, f.has("configuration") ? "configuration" : "initial", v.configuration);
     read_initial(f.child("initial"), s, v);
     v.script = read_script(f);
-    if (f.has("autopilot")) v.autopilot = read_autopilot(f.child("autopilot"));
+    if (f.has("autopilot")) v.autopilot = read_autopilot(f.child("autopilot"), s.aircraft);
     if (f.has("autoland")) {
       if (v.autopilot) throw f.error("autoland", "give either 'autopilot' or 'autoland'");
       Fields a = f.child("autoland");
@@ -339,7 +388,7 @@ Scenario load_scenario(const std::string& file) {
       for (const char* key : {"flare_height", "flare_thrust"})
         if (v.anthropocentric && a.has(key))
           throw a.error(key, "the anthropocentric autoland flies the pilot's flare: give it in 'pilot'");
-      v.autoland = read_autoland(a);
+      v.autoland = read_autoland(a, s.aircraft);
       if (v.anthropocentric && !f.has("pilot"))
         throw a.error("desired_trajectory", "'anthropocentric' flies the vehicle's pilot's trajectory: give a 'pilot'");
     }
@@ -349,7 +398,7 @@ Scenario load_scenario(const std::string& file) {
       Fields a = f.child("ship_approach");
       ShipApproach sa;
       sa.altitude = a.positive("altitude", Dimension::kLength);
-      sa.airspeed = a.positive("airspeed", Dimension::kSpeed);
+      sa.airspeed = airspeed_in_envelope(a, "airspeed", s.aircraft);
       sa.bank_limit = a.has("bank_limit") ? a.positive("bank_limit", Dimension::kAngle) : sa.bank_limit;
       if (sa.bank_limit >= 1.2) throw a.error("bank_limit", "must be below 69 deg");
       if (a.has("along_limit")) {
@@ -367,7 +416,7 @@ Scenario load_scenario(const std::string& file) {
         v.nominal_wind = ship::air_over_deck(ship::ship_state(*s.ship, 0.0));
       }
     }
-    if (f.has("pilot")) v.pilot = read_pilot(f.child("pilot"));
+    if (f.has("pilot")) v.pilot = read_pilot(f.child("pilot"), s.aircraft);
     if (v.pilot && v.ship_approach && !v.autoland)
       throw f.error("pilot", "the ship approach has no manual phase of its own: give an 'autoland' for the pilot to take over from");
     if (f.has("takeover")) {
@@ -401,6 +450,7 @@ Scenario load_scenario(const std::string& file) {
 
   Fields end = root.child("end");
   s.end_time = end.positive("time", Dimension::kTime);
+  if (s.end_time > kLongestRun) throw end.error("time", "must be at most one day (86400 s)");
   s.stop_at_touchdown = end.flag_or("touchdown", true);
   end.finish();
   if (root.has("tolerances")) {
@@ -412,13 +462,21 @@ Scenario load_scenario(const std::string& file) {
   }
   if (root.has("output")) {
     Fields o = root.child("output");
-    const double every = o.quantity_or("every", Dimension::kNone, 1);
-    if (every < 1 || every != std::floor(every)) throw o.error("every", "must be a positive integer (frames)");
+    const double every = whole_number(o, "every", o.quantity_or("every", Dimension::kNone, 1), 1, kMaxOutputEvery,
+                                      "a whole number of frames");
     s.output_every = static_cast<int>(every);
     o.finish();
   }
   root.finish();
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& file) { return read_scenario(load_yaml(file)); }
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  return read_scenario(parse_yaml(text, file));
 }
 
 }  // namespace landsim::sim

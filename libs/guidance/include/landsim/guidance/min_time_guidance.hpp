@@ -42,7 +42,9 @@ NormalisedProblem normalise(const GuidanceProblem& p);
 Normalisation normalisation(const GuidanceProblem& p);
 
 // The global minimum-time program. If no candidate meets x_m ≤ x_r, the fastest one is returned with
-// meets_along_limit false ([S]: then "the parameters of the manoeuvre must change").
+// meets_along_limit false ([S]: then "the parameters of the manoeuvre must change"). Throws std::invalid_argument
+// when the two-turn search would span more than 400 final headings ψ_П + 2πn (a line hundreds of turn radii away, or
+// γ0 near π/2): bounded time for any problem (issue 12).
 BankProgram min_time_program(const NormalisedProblem& p);
 BankProgram min_time_program(const GuidanceProblem& p);
 

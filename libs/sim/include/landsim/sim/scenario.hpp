@@ -83,5 +83,8 @@ struct Scenario {
 // Reads and validates the whole scenario, the aircraft file it names included, and solves every trim it asks
 // for: everything that can be wrong is found here, before anything runs. Throws InputError.
 Scenario load_scenario(const std::string& file);
+// The same from a scenario's text, named `file` in messages and resolving a relative `aircraft:` path (the fuzz
+// target's entry, tests/fuzz; load_scenario reads the file and comes here).
+Scenario parse_scenario(const std::string& text, const std::string& file);
 
 }  // namespace landsim::sim
