@@ -92,4 +92,18 @@ TEST(RefusedBeforeAnyProcessControl, AGoodScenarioStartsTheStandIns) {
   EXPECT_GT(marks(dir), 0) << p.output();
 }  // the Process kills the run's group
 
+// trajopt's parameters: a name given twice was last-wins in `landsim optimize`; refused (exit 2) before any DDS.
+TEST(OptimizeRefusesRepeatedParameters, OnTheCommandLineAndInTheFile) {
+  const std::string dir = harness::temp_dir();
+  std::string out;
+  EXPECT_EQ(harness::run({harness::bin("landsim"), "optimize", "ship_guidance", "--param", "z0=1,psi0=0",
+                          "--param", "z0=2"}, &out, dir), 2) << out;
+  EXPECT_NE(out.find("--param: 'z0' given twice"), std::string::npos) << out;
+  const std::string file = dir + "/params.yaml";
+  std::ofstream(file) << "z0: 1500\npsi0: 0.5\nz0: -1500\n";
+  EXPECT_EQ(harness::run({harness::bin("landsim"), "optimize", "ship_guidance", "--params-file", file}, &out, dir), 2)
+      << out;
+  EXPECT_NE(out.find(file + ":3: 'z0' given twice"), std::string::npos) << out;
+}
+
 }  // namespace

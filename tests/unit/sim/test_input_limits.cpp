@@ -185,7 +185,8 @@ TEST(InputLimits, ValidUtf8IsKept) {
 TEST(InputLimits, OverlongAndSurrogateUtf8AreRefused) {
   for (const std::string bytes : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82"}) {
     try {
-      sim::parse_scenario(base_scenario() + "description: a" + bytes + "b\n", "scenario.yaml");
+      sim::parse_scenario(edited(base_scenario(), "description: trimmed", "description: a" + bytes + "b"),
+                          "scenario.yaml");
       FAIL() << "accepted bytes of length " << bytes.size();
     } catch (const sim::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("not UTF-8"), std::string::npos) << e.what();
