@@ -23,12 +23,13 @@ std::string base_scenario() {
                 "aircraft: " + aircraft_path());
 }
 
-// Loaded from a file (as `validate` does) it is refused at the line holding `at_line`, naming `field`.
-void expect_refused(const std::string& text, const std::string& field, const std::string& at_line,
-                    const std::string& says) {
-  const std::string path = write_temp("scenario.yaml", text);
+// Loaded from a file (as `validate` does) by `load`, it is refused at the line holding `at_line`, naming `field`.
+template <class Load>
+void expect_file_refused(Load load, const std::string& text, const std::string& field, const std::string& at_line,
+                         const std::string& says) {
+  const std::string path = write_temp("input.yaml", text);
   try {
-    sim::load_scenario(path);
+    load(path);
     FAIL() << "accepted: " << field;
   } catch (const sim::InputError& e) {
     EXPECT_EQ(e.file(), path);
@@ -36,6 +37,16 @@ void expect_refused(const std::string& text, const std::string& field, const std
     EXPECT_EQ(e.line(), line_of(text, at_line)) << e.what();
     EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
   }
+}
+
+void expect_refused(const std::string& text, const std::string& field, const std::string& at_line,
+                    const std::string& says) {
+  expect_file_refused([](const std::string& f) { return sim::load_scenario(f); }, text, field, at_line, says);
+}
+
+void expect_aircraft_refused(const std::string& text, const std::string& field, const std::string& at_line,
+                             const std::string& says) {
+  expect_file_refused([](const std::string& f) { return sim::load_aircraft(f); }, text, field, at_line, says);
 }
 
 TEST(InputLimits, ATrimBelowTheGround) {
@@ -118,20 +129,6 @@ TEST(InputLimits, ADuplicatedKeyAtTheTopAndInAList) {
                                   "aircraft: ../aircraft/b747-100.yaml", "aircraft: " + aircraft_path());
   expect_refused(edited(text, "pilot: {airspeed: 72 m/s}", "pilot: {airspeed: 72 m/s, airspeed: 80 m/s}"),
                  "vehicles[0].pilot.airspeed", "airspeed: 80 m/s", "given twice");
-}
-
-void expect_aircraft_refused(const std::string& text, const std::string& field, const std::string& at_line,
-                             const std::string& says) {
-  const std::string path = write_temp("aircraft.yaml", text);
-  try {
-    sim::load_aircraft(path);
-    FAIL() << "accepted: " << field;
-  } catch (const sim::InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.field(), field) << e.what();
-    EXPECT_EQ(e.line(), line_of(text, at_line)) << e.what();
-    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
-  }
 }
 
 TEST(InputLimits, ADuplicatedKeyInTheAircraftFile) {
