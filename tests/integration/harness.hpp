@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -150,6 +151,26 @@ inline pid_t find_process(const std::vector<std::string>& needles) {
     if (all) return std::stoi(name);
   }
   return -1;
+}
+
+// Every state a Cyclone consumer wrote to `received_csv` (vehicle, step, t, the 12 states) is the recorder's of the
+// run in `run_dir`, field for field; returns how many it received.
+inline std::size_t expect_received_as_recorded(const std::string& run_dir, const std::string& received_csv) {
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> recorded;
+  for (const auto& l : lines(run_dir + "/vehicle_state.csv")) {
+    auto f = fields(l);
+    recorded[{f[0], f[1]}] = std::vector<std::string>(f.begin() + 2, f.begin() + 15);  // t and the 12 states
+  }
+  const auto received = lines(received_csv);
+  for (std::size_t i = 1; i < received.size(); ++i) {
+    const auto f = fields(received[i]);
+    const auto it = recorded.find({f[0], f[1]});
+    EXPECT_NE(it, recorded.end()) << received[i];
+    if (it != recorded.end()) {
+      EXPECT_EQ(std::vector<std::string>(f.begin() + 2, f.end()), it->second) << "vehicle " << f[0] << " step " << f[1];
+    }
+  }
+  return received.empty() ? 0 : received.size() - 1;
 }
 
 // Runs to completion; returns the exit code and fills output.

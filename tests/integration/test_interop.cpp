@@ -35,20 +35,10 @@ TEST(Interop, ACycloneDdsConsumerReadsWhatTheRecorderWrote) {
       << out;
   ASSERT_EQ(consumer.wait_for(20), 0) << consumer.output();
 
-  std::map<std::pair<std::string, std::string>, std::vector<std::string>> recorded;
-  for (const auto& l : lines(dir + "/run/vehicle_state.csv")) {
-    auto f = fields(l);
-    recorded[{f[0], f[1]}] = std::vector<std::string>(f.begin() + 2, f.begin() + 15);  // t and the 12 states
-  }
-  const auto received = lines(dir + "/cyclone.csv");
-  ASSERT_GT(received.size(), 200u) << consumer.output();
-  for (std::size_t i = 1; i < received.size(); ++i) {
-    const auto f = fields(received[i]);
-    const auto it = recorded.find({f[0], f[1]});
-    ASSERT_NE(it, recorded.end()) << received[i];
-    EXPECT_EQ(std::vector<std::string>(f.begin() + 2, f.end()), it->second) << "vehicle " << f[0] << " step " << f[1];
-  }
-  std::cout << "  cyclone consumer received " << received.size() - 1 << " of " << recorded.size() - 1 << " states\n";
+  const std::size_t received = expect_received_as_recorded(dir + "/run", dir + "/cyclone.csv");
+  ASSERT_GT(received, 200u) << consumer.output();
+  std::cout << "  cyclone consumer received " << received << " of " << lines(dir + "/run/vehicle_state.csv").size() - 1
+            << " states\n";
 }
 
 TEST(Loopback, NoUdpPacketLeavesLoopbackDuringARun) {
