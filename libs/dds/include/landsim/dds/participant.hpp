@@ -80,7 +80,11 @@ class Participant {
   void departed(const ParticipantId& id, Departure how);
   // Hands the roster's notices to the watcher, when there is one (else they wait for roster().take_notices()).
   void dispatch();
-  void watch(std::function<void(const Notice&)> watcher) { watcher_ = std::move(watcher); }
+  // With the lock held; what came before the watcher (discovery may be done by then) goes to it at once.
+  void watch(std::function<void(const Notice&)> watcher) {
+    watcher_ = std::move(watcher);
+    dispatch();
+  }
 
  private:
   eprosima::fastdds::dds::Topic* topic_for(const char* name,
