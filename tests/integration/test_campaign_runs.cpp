@@ -76,7 +76,8 @@ TEST(Campaign, SameTableTwiceAndRun17AloneBitForBit) {
   const auto csv_column = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(csv_header.begin(), csv_header.end(), name) - csv_header.begin());
   };
-  EXPECT_EQ(row[column("lateral_m")], last[csv_column("Zg")]);
+  // The same double (each text reads back to its bits: %.17g in the table, the shortest such digits in the frames).
+  EXPECT_EQ(std::stod(row[column("lateral_m")]), std::stod(last[csv_column("Zg")]));
   EXPECT_EQ(std::stod(row[column("sink_rate_mps")]), -std::stod(last[csv_column("climb_rate")]));
 
   // The report: the HTML names every variant, with its plots.

@@ -52,9 +52,11 @@ DrydenScales dryden_scales(double height, double wind_at_20ft) {
 
 DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int modes) : wind_at_20ft_(wind_at_20ft) {
   std::mt19937_64 rng(seed);
-  wavevectors_.resize(3, modes);
-  amplitudes_.resize(3, modes);
-  phases_.resize(modes);
+  // Padded to whole blocks of unit() with modes of no amplitude, which add exactly nothing.
+  const int rows = (modes + kBlock - 1) / kBlock * kBlock;
+  wavevectors_ = Eigen::MatrixX3d::Zero(rows, 3);
+  amplitudes_ = Eigen::MatrixX3d::Zero(rows, 3);
+  phases_ = Eigen::ArrayXd::Zero(rows);
   // Each mode carries an equal share of the kinetic energy: ⟨|u|²⟩ = 3 for the unit field.
   const double amplitude = std::sqrt(6.0 / modes);
   for (int n = 0; n < modes; ++n) {
@@ -65,24 +67,38 @@ DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int modes) : w
     // A unit vector ⟂ dir at a uniform angle: incompressibility (k·u = 0).
     const Eigen::Vector3d e1 = dir.unitOrthogonal(), e2 = dir.cross(e1);
     const double chi = 2.0 * M_PI * uniform(rng);
-    wavevectors_.col(n) = k * dir;
-    amplitudes_.col(n) = amplitude * (std::cos(chi) * e1 + std::sin(chi) * e2);
+    wavevectors_.row(n) = (k * dir).transpose();
+    amplitudes_.row(n) = (amplitude * (std::cos(chi) * e1 + std::sin(chi) * e2)).transpose();
     phases_[n] = 2.0 * M_PI * uniform(rng);
   }
 }
 
 Eigen::Vector3d DrydenField::unit(const Eigen::Vector3d& p) const {
-  // Phases reduced to [−π, π] in double, then the cosines in single precision, which Eigen vectorizes
-  // (4 per instruction): the turbulence is a random field, 1e-7 relative error in a mode is immaterial, and
-  // the same inputs give the same bits.
-  const Eigen::ArrayXd phase = (wavevectors_.transpose() * p).array() + phases_;
+  // Σ a_n·cos(k_n·p + φ_n), kBlock modes at a time in fixed-size arrays on the stack (no allocation a call),
+  // each component of the modes one vector operation. The phases are reduced to [−π, π] in double, then the
+  // cosines taken in single precision by Eigen's packet cosine (4 an instruction with SSE2; issue 14: libm's
+  // scalar cosf, and the allocations, were a quarter of a turbulent run): the turbulence is a random field,
+  // 1e-7 relative error in a mode is immaterial, and the same inputs give the same bits.
+  using Doubles = Eigen::Array<double, kBlock, 1>;
+  using Floats = Eigen::Array<float, kBlock, 1>;
   // Round to nearest by adding and removing 1.5·2^52 (exact in IEEE double for |x| < 2^51): plain adds that
   // vectorize on any x86-64, unlike round() without SSE4.1.
   constexpr double kRound = 6755399441055744.0;
-  const Eigen::ArrayXd turns = ((phase * (0.5 / M_PI)) + kRound) - kRound;
-  const Eigen::ArrayXd reduced = phase - (2.0 * M_PI) * turns;
-  const Eigen::ArrayXf c = reduced.cast<float>().cos();
-  return amplitudes_ * c.cast<double>().matrix();
+  Doubles sx = Doubles::Zero(), sy = Doubles::Zero(), sz = Doubles::Zero();
+  const int modes = static_cast<int>(phases_.size());
+  for (int first = 0; first < modes; first += kBlock) {
+    const Doubles phase = wavevectors_.col(0).segment<kBlock>(first).array() * p.x() +
+                          wavevectors_.col(1).segment<kBlock>(first).array() * p.y() +
+                          wavevectors_.col(2).segment<kBlock>(first).array() * p.z() + phases_.segment<kBlock>(first);
+    const Doubles turns = ((phase * (0.5 / M_PI)) + kRound) - kRound;
+    const Floats reduced = (phase - (2.0 * M_PI) * turns).cast<float>();
+    const Floats cf = reduced.cos();
+    const Doubles c = cf.cast<double>();
+    sx += amplitudes_.col(0).segment<kBlock>(first).array() * c;
+    sy += amplitudes_.col(1).segment<kBlock>(first).array() * c;
+    sz += amplitudes_.col(2).segment<kBlock>(first).array() * c;
+  }
+  return {sx.sum(), sy.sum(), sz.sum()};
 }
 
 Eigen::Vector3d DrydenField::at(const Eigen::Vector3d& position, double height) const {

@@ -4,8 +4,8 @@
 
 namespace landsim::sim {
 
-CsvWriter::CsvWriter(const std::string& path, bool flush_every_row, bool append)
-    : file_(path, append), flush_every_row_(flush_every_row) {
+CsvWriter::CsvWriter(const std::string& path, bool flushes_itself, bool append)
+    : file_(path, append), flushes_itself_(flushes_itself) {
   if (append) return;
   file_.put(header() + "\n");
   file_.flush();
@@ -19,8 +19,8 @@ std::string CsvWriter::header() {
   return h;
 }
 
-// One row formatted in place: std::to_chars with precision 17 writes what printf's %.17g writes ([charconv.syn]:
-// "as if by printf in the C locale"), about five times faster (issue 14: the row cost more than the frame).
+// One row formatted in place by std::to_chars, the shortest text that reads back to the same double ([charconv.to.chars]),
+// many times faster than printf's %.17g (issue 14: the row cost more than the frame).
 void CsvWriter::write(const Sample& s) {
   char row[1024];  // 28 numbers of at most 24 characters and their commas
   char* p = row;
@@ -28,7 +28,7 @@ void CsvWriter::write(const Sample& s) {
   p = std::to_chars(p, end, s.step).ptr;
   const auto number = [&](double v) {
     *p++ = ',';
-    p = std::to_chars(p, end, v, std::chars_format::general, 17).ptr;
+    p = std::to_chars(p, end, v).ptr;
   };
   number(s.t);
   for (int i = 0; i < kStateSize; ++i) number(s.x[i]);
@@ -37,8 +37,10 @@ void CsvWriter::write(const Sample& s) {
                    s.normal_load_factor, s.gear_height, s.climb_rate})
     number(v);
   *p++ = '\n';
-  file_.put(std::string_view(row, static_cast<std::size_t>(p - row)));
-  if (flush_every_row_) file_.flush();
+  const auto length = static_cast<std::size_t>(p - row);
+  file_.put(std::string_view(row, length));
+  waiting_ += length;
+  if (flushes_itself_ && waiting_ >= kFlushBytes) flush();
 }
 
 }  // namespace landsim::sim

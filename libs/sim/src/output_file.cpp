@@ -13,9 +13,11 @@ WriteError::WriteError(const std::string& file, int error)
     : std::runtime_error("cannot write '" + file + "': " + std::strerror(error)), file_(file) {}
 
 OutputFile::OutputFile(const std::string& path, bool append, std::size_t buffer_bytes)
-    : path_(path), file_(std::fopen(path.c_str(), append ? "a" : "w")), buffer_(buffer_bytes) {
+    : path_(path),
+      file_(std::fopen(path.c_str(), append ? "a" : "w")),
+      buffer_(std::make_unique_for_overwrite<char[]>(buffer_bytes)) {
   if (!file_) throw WriteError(path, errno);
-  std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
+  std::setvbuf(file_, buffer_.get(), _IOFBF, buffer_bytes);
 }
 
 OutputFile::~OutputFile() {

@@ -36,9 +36,11 @@ class DrydenField {
   Eigen::Vector3d unit(const Eigen::Vector3d& p) const;
 
  private:
+  static constexpr int kBlock = 16;  // modes summed at a time by unit()
   double wind_at_20ft_;
-  // One column per Fourier mode: wavevector k (units of 1/L), amplitude ⟂ k, phase.
-  Eigen::Matrix3Xd wavevectors_, amplitudes_;
+  // One row per Fourier mode: wavevector k (units of 1/L), amplitude ⟂ k, phase; each component's column
+  // contiguous, so a component of every mode is one vector operation.
+  Eigen::MatrixX3d wavevectors_, amplitudes_;
   Eigen::ArrayXd phases_;
 };
 

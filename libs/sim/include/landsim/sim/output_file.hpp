@@ -3,10 +3,10 @@
 // own, every write, flush and close checked. A failed one (a full disk, an I/O error) throws WriteError naming the
 // file and the system's reason, so the run stops instead of finishing with a cut file.
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace landsim::sim {
 
@@ -43,7 +43,7 @@ class OutputFile {
   [[noreturn]] void fail();
   std::string path_;
   std::FILE* file_;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;  // not zeroed: its pages are touched only as the file grows (issue 14)
 };
 
 // Writes `text` to path atomically: a temporary file in the same folder, written, synced to the disk and renamed
