@@ -50,7 +50,10 @@
     <!-- Lockstep data (states, controls, air data, ship): reliable, every sample kept until acknowledged. No data
          sharing: Fast DDS's automatic data sharing gave each writer of a plain type (ShipState, AirData) a pool of
          max_samples slots in /dev/shm that every reader maps and walks through, one slot a sample — the recorder's
-         resident memory grew 40 MB over a 1200 s run, the ship's was 130 MB (docs/runtime.md). -->
+         resident memory grew 40 MB over a 1200 s run, the ship's was 130 MB (docs/runtime.md). No liveliness lease
+         of their own (the default, infinite): a reader asserted its writer's lease at every sample, a wake-up of
+         the middleware's event thread a sample, in every process (issue 14, docs/runtime.md "Where a frame's time
+         goes"); a process that stops is found by its participant's lease of 1.5 s. -->
     <data_writer profile_name="step">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -59,7 +62,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>5</sec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><nanosec>250000000</nanosec></announcement_period></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
@@ -72,7 +74,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>

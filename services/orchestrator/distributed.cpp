@@ -75,6 +75,8 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   landsim::dds::install_signal_handlers();
   landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id),
                               {secure, "orchestrator"});
+  // The progress every millisecond, not at every state: well inside the half window of slack a grant leaves.
+  p.poll_every(std::chrono::milliseconds(1));
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);
@@ -282,7 +284,11 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
       grant = std::min(grant, o.resume_from + static_cast<long>(std::floor(o.realtime * wall / s.frame)));
     }
     grant = checkpoints.limit(grant);
-    if (grant > granted || checkpoint_moved) {
+    // A grant wakes every service of the run (issue 14: one a frame was a third of the run's deliveries): the next
+    // is written once it moves the limit by half a window, or once the vehicles are within half a window of the
+    // limit (a checkpoint's boundary holds the limit back); paced in real time, at every frame.
+    const long batch = o.realtime > 0 ? 1 : std::max(1L, static_cast<long>(o.window) / 2);
+    if ((grant > granted && (grant >= granted + batch || slowest + batch > granted)) || checkpoint_moved) {
       granted = std::max(granted, grant);
       landsim::msg::StepGrant g;
       g.step_max(granted);
@@ -353,7 +359,12 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
                    static_cast<long>(m.bank_limit_exceedances())};
     r.vehicles.push_back(vr);
   }
-  write_summary(o.out, s, r, wall);
+  std::vector<ProcessUsage> usage;
+  struct rusage self {};
+  getrusage(RUSAGE_SELF, &self);
+  usage.push_back(process_usage("orchestrator", self));
+  for (const Child& c : children.children()) usage.push_back(process_usage(c.name, c.usage));
+  write_summary(o.out, s, r, wall, usage);
   if (o.result) *o.result = r;
   std::cout << "run " << s.file << " -> " << o.out << " (distributed, " << services.size() << " services, domain "
             << domain << ", " << wall << " s wall, real-time factor " << (wall > 0 ? s.end_time / wall : 0) << "x)\n"

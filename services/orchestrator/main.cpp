@@ -15,7 +15,7 @@
 #include "landsim/airframe/trim.hpp"
 #include "landsim/core/units.hpp"
 #include "landsim/sim/aircraft_file.hpp"
-#include "landsim/sim/csv_writer.hpp"
+#include "landsim/sim/background_csv_writer.hpp"
 #include "landsim/sim/desired_trajectory.hpp"
 #include "landsim/sim/input_error.hpp"
 #include "landsim/sim/output_file.hpp"
@@ -47,9 +47,9 @@ int run_in_process(const sim::Scenario& s, const std::string& out, const std::ve
   const std::string& file = s.file;
   std::filesystem::create_directories(out);
   orchestrator::write_manifest(out, s, "in-process", manifest_lines);
-  std::map<int, std::unique_ptr<sim::CsvWriter>> csv;
+  std::map<int, std::unique_ptr<sim::BackgroundCsvWriter>> csv;  // formatted on threads while the frames fly
   for (const auto& v : s.vehicles)
-    csv[v.id] = std::make_unique<sim::CsvWriter>(out + "/vehicle_" + std::to_string(v.id) + ".csv");
+    csv[v.id] = std::make_unique<sim::BackgroundCsvWriter>(out + "/vehicle_" + std::to_string(v.id) + ".csv");
 
   const auto start = std::chrono::steady_clock::now();
   double next_report = 0;
@@ -65,7 +65,9 @@ int run_in_process(const sim::Scenario& s, const std::string& out, const std::ve
   const sim::RunResult r = sim::run_in_process(s, sink, sim::desired_trajectory_solver(s));
   for (auto& [id, w] : csv) w->close();  // every row on the disk (checked) before the summary
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  orchestrator::write_summary(out, s, r, wall);
+  struct rusage self {};
+  getrusage(RUSAGE_SELF, &self);
+  orchestrator::write_summary(out, s, r, wall, {orchestrator::process_usage("landsim", self)});
   std::cout << "run " << file << " -> " << out << " (in-process)\n" << orchestrator::summary_table(s, r);
   return r.diverged() ? 3 : 0;
 }

@@ -45,7 +45,7 @@ std::optional<Child> Processes::reap() {
   for (auto& c : children_) {
     if (!c.running) continue;
     int status = 0;
-    if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+    if (wait4(c.pid, &status, WNOHANG, &c.usage) == c.pid) {
       c.running = false;
       c.status = status;
       return c;
@@ -58,7 +58,7 @@ void Processes::kill_now(pid_t pid) {
   for (auto& c : children_)
     if (c.running && c.pid == pid) {
       kill(c.pid, SIGKILL);
-      waitpid(c.pid, &c.status, 0);
+      wait4(c.pid, &c.status, 0, &c.usage);
       c.running = false;
     }
 }
@@ -75,7 +75,7 @@ void Processes::stop_all(double grace_seconds) {
     any = false;
     for (auto& c : children_) {
       if (!c.running) continue;
-      if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.running = false;
+      if (wait4(c.pid, &c.status, WNOHANG, &c.usage) == c.pid) c.running = false;
       else any = true;
     }
     if (any) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -83,7 +83,7 @@ void Processes::stop_all(double grace_seconds) {
   for (auto& c : children_) {
     if (!c.running) continue;
     kill(c.pid, SIGKILL);
-    waitpid(c.pid, &c.status, 0);
+    wait4(c.pid, &c.status, 0, &c.usage);
     c.running = false;
   }
 }

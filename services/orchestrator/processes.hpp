@@ -2,6 +2,7 @@
 // The run's child processes: spawned with their command lines, watched, stopped (DESIGN "Behaviour under
 // trouble": a service that dies is named, within the time it takes to notice an exit). A child gets SIGTERM when
 // the orchestrator ends, however it ends.
+#include <sys/resource.h>
 #include <sys/types.h>
 
 #include <optional>
@@ -15,6 +16,7 @@ struct Child {
   pid_t pid = -1;
   bool running = true;
   int status = 0;
+  struct rusage usage {};  // once it has ended: its CPU time and context switches (wait4)
 };
 
 class Processes {

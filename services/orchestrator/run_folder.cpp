@@ -71,14 +71,31 @@ void write_manifest(const std::string& dir, const sim::Scenario& s, const std::s
   sim::write_atomically((fs::path(dir) / "manifest.txt").string(), m.str());
 }
 
-void write_summary(const std::string& dir, const sim::Scenario& s, const sim::RunResult& r, double wall_seconds) {
+ProcessUsage process_usage(const std::string& name, const struct rusage& u) {
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return {name, seconds(u.ru_utime) + seconds(u.ru_stime), u.ru_nvcsw, u.ru_nivcsw};
+}
+
+void write_summary(const std::string& dir, const sim::Scenario& s, const sim::RunResult& r, double wall_seconds,
+                   const std::vector<ProcessUsage>& processes) {
   const double deg = units::kDeg;
   const auto n = json_number;
   double sim_time = 0;
   for (const auto& v : r.vehicles) sim_time = std::max(sim_time, v.last.t);
   std::ostringstream j;
   j << "{\n  \"sim_time_s\": " << n(sim_time) << ",\n  \"wall_time_s\": " << n(wall_seconds) << ",\n"
-    << "  \"real_time_factor\": " << n(wall_seconds > 0 ? sim_time / wall_seconds : 0.0) << ",\n  \"vehicles\": [";
+    << "  \"real_time_factor\": " << n(wall_seconds > 0 ? sim_time / wall_seconds : 0.0) << ",\n";
+  if (!processes.empty()) {
+    j << "  \"processes\": {";
+    for (std::size_t i = 0; i < processes.size(); ++i) {
+      const ProcessUsage& u = processes[i];
+      j << (i ? ", " : "") << json_string(u.name) << ": {\"cpu_s\": " << n(u.cpu_s)
+        << ", \"voluntary_switches\": " << u.voluntary_switches << ", \"involuntary_switches\": " << u.involuntary_switches
+        << "}";
+    }
+    j << "},\n";
+  }
+  j << "  \"vehicles\": [";
   for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
     const auto& v = r.vehicles[i];
     const auto& x = v.last.x;

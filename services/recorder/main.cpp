@@ -60,6 +60,7 @@ const char* or_none(const Text& t) {
 // Records the run into the folder `out` until the run stops; a failed write throws sim::WriteError.
 int record(landsim::dds::Service& service, const sim::Scenario& s, const std::string& out) {
   auto& p = service.participant();
+  p.poll_every(std::chrono::milliseconds(5));  // outside the lockstep: the samples in batches, not a wake-up each
   landsim::dds::Reader<landsim::msg::VehicleState> states(p);
   landsim::dds::Reader<landsim::msg::AirData> air(p);
   landsim::dds::Reader<landsim::msg::Controls> controls(p);

@@ -21,11 +21,13 @@ std::vector<std::string> sorted_lines(const std::string& path) {
   return l;
 }
 
-// The lines of summary.json but the wall time's.
+// The lines of summary.json but the wall time's and the processes' use of the machine.
 std::string summary_figures(const std::string& dir) {
   std::string out;
   for (const auto& l : lines(dir + "/summary.json"))
-    if (l.find("wall_time_s") == std::string::npos && l.find("real_time_factor") == std::string::npos) out += l + "\n";
+    if (l.find("wall_time_s") == std::string::npos && l.find("real_time_factor") == std::string::npos &&
+        l.find("\"processes\"") == std::string::npos)
+      out += l + "\n";
   return out;
 }
 

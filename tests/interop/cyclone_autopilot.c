@@ -29,15 +29,14 @@ static void on_signal(int sig) {
   signalled = 1;
 }
 
-/* deploy/dds/landsim.xml, profile "step": reliable, keep-all, volatile, automatic liveliness of 1 s (a Fast DDS
- * reader of that profile requests 1 s: a writer offering Cyclone's default, infinite, would not match). A write
- * blocked by a lagging reader waits up to a minute, as the project's writers do. */
+/* deploy/dds/landsim.xml, profile "step": reliable, keep-all, volatile, liveliness the default (automatic, infinite:
+ * a process that stops is found by its participant's lease). A write blocked by a lagging reader waits up to a
+ * minute, as the project's writers do. */
 static dds_qos_t* step_qos(void) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(60));
   dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_SECS(1));
   return q;
 }
 

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "landsim/dds/security.hpp"
 
@@ -176,7 +177,13 @@ bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::mi
     if (stop_requested()) return false;
     // Wake at least every 100 ms to see a signal (a handler cannot notify a condition variable).
     const auto next = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
-    cv_.wait_until(lock, next);
+    if (poll_.count() > 0) {
+      lock.unlock();
+      std::this_thread::sleep_until(std::min<std::chrono::steady_clock::time_point>(next, std::chrono::steady_clock::now() + poll_));
+      lock.lock();
+    } else {
+      cv_.wait_until(lock, next);
+    }
     if (std::chrono::steady_clock::now() >= deadline) return ready();
   }
   return true;

@@ -1,11 +1,16 @@
 // Every write of a run folder checked (libs/sim output_file.hpp, issue 12): a full disk is an error naming the file,
 // never a cut file that passes for a whole one. /dev/full answers every write with ENOSPC, as a full disk does.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "landsim/sim/background_csv_writer.hpp"
 #include "landsim/sim/csv_writer.hpp"
 #include "landsim/sim/output_file.hpp"
 #include "sim/temp_files.hpp"
@@ -45,6 +50,58 @@ TEST(OutputFile, AFileThatCannotBeCreatedIsNamed) {
 TEST(CsvWriter, ARowThatDoesNotReachTheDiskIsAnError) {
   // The header is flushed at once: the writer fails on creation; rows fail at their flush.
   EXPECT_NE(write_error([] { sim::CsvWriter w("/dev/full"); }).find("'/dev/full'"), std::string::npos);
+}
+
+// Frames of a made-up flight: every field different from row to row.
+sim::Sample frame(long k) {
+  sim::Sample s;
+  s.step = k;
+  s.t = 0.01 * static_cast<double>(k);
+  for (int i = 0; i < kStateSize; ++i) s.x[i] = std::sin(0.1 * static_cast<double>(k + i)) * 1e3;
+  for (int i = 0; i < kControlSize; ++i) s.u[i] = std::cos(0.3 * static_cast<double>(k * i));
+  s.air.wind = {1.0 / static_cast<double>(k + 1), -2.5, 1e-9 * static_cast<double>(k)};
+  s.airspeed = 70.0 + 1e-3 * static_cast<double>(k);
+  return s;
+}
+
+std::string text_of(const std::string& path) {
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  return text.str();
+}
+
+TEST(BackgroundCsvWriter, WritesTheRowsOfTheCsvWriterByteForByte) {
+  const std::string dir = temp_folder();
+  sim::CsvWriter direct(dir + "/direct.csv");
+  sim::BackgroundCsvWriter background(dir + "/background.csv");
+  for (long k = 0; k < 1001; ++k) {  // batches and a part of one
+    direct.write(frame(k));
+    background.write(frame(k));
+  }
+  direct.close();
+  background.close();
+  const std::string text = text_of(dir + "/background.csv");
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1002);
+  EXPECT_EQ(text, text_of(dir + "/direct.csv"));
+}
+
+TEST(BackgroundCsvWriter, AWriteThatFailsOnItsThreadIsThrownNamingTheFile) {
+  // A file limit of 64 KiB (write() then fails with EFBIG, SIGXFSZ ignored): the header passes, a batch does not.
+  struct rlimit before {};
+  getrlimit(RLIMIT_FSIZE, &before);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = before;
+  small.rlim_cur = 64 << 10;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string path = temp_folder() + "/vehicle_1.csv";
+  const std::string error = write_error([&] {
+    sim::BackgroundCsvWriter w(path);
+    for (long k = 0; k < 5000; ++k) w.write(frame(k));
+    w.close();
+  });
+  setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error, "cannot write '" + path + "': File too large");
 }
 
 TEST(WriteAtomically, TheFileHoldsTheWholeTextAndNoTemporaryIsLeft) {

@@ -65,6 +65,10 @@ class Participant {
   void notify();
   // Waits until ready() holds, a signal asks to stop, or the timeout passes; returns ready().
   bool wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout);
+  // From now on wait_until() looks at ready() every `period` instead of at every arrival: for a process outside
+  // the lockstep's critical path (the recorder, the orchestrator), whose thread a sample woke up to three times
+  // a frame (issue 14, docs/runtime.md "Where a frame's time goes"); the samples then come in batches.
+  void poll_every(std::chrono::microseconds period) { poll_ = period; }
   // The lock the endpoints' stores use (one per participant: the wait's predicate reads them).
   std::mutex& mutex() { return mutex_; }
 
@@ -102,6 +106,7 @@ class Participant {
   std::vector<const Endpoint*> endpoints_;
   std::mutex mutex_;
   std::condition_variable cv_;
+  std::chrono::microseconds poll_{0};  // 0: woken by every arrival
 };
 
 }  // namespace landsim::dds
