@@ -1,6 +1,7 @@
-// FixedStepIntegrator (SPEC §1): ARKode ERKStep with the classical RK4 tableau at a fixed step.
+// FixedStepIntegrator (SPEC §1): the classical RK4 step at a fixed step, by hand or by ARKode ERKStep.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,4 +50,20 @@ TEST(FixedStepIntegrator, LocatesAnEventInsideTheStep) {
   EXPECT_EQ(k, 9);
   EXPECT_NEAR(r.t, 0.95, 1e-9);
   EXPECT_NEAR(y[0], 0.0, 1e-9);
+}
+
+TEST(FixedStepIntegrator, TheStepByHandIsARKodesStep) {
+  // A nonlinear pendulum with a forcing in time, 500 steps: by hand (no event) and by ERKStep (an event function
+  // never above zero sends every step to ARKode, which finds no crossing in it).
+  const FixedStepIntegrator::Rhs pendulum = [](double t, std::span<const double> y, std::span<double> ydot) {
+    ydot[0] = y[1];
+    ydot[1] = -std::sin(y[0]) - 0.1 * y[1] + 0.3 * std::cos(2.0 * t);
+  };
+  FixedStepIntegrator by_hand(2, pendulum), by_arkode(2, pendulum, [](double, std::span<const double>) { return -1.0; });
+  // The same scheme: what differs is the rounding of the sums' terms in another order, ~1e-16 a step.
+  std::vector<double> a{1.0, -0.5}, b = a;
+  for (int k = 0; k < 500; ++k) {
+    EXPECT_EQ(by_hand.step(k * 0.01, 0.01, a).t, by_arkode.step(k * 0.01, 0.01, b).t);
+    for (int i = 0; i < 2; ++i) ASSERT_NEAR(a[i], b[i], 1e-13 * std::max(1.0, std::abs(b[i]))) << "step " << k;
+  }
 }
