@@ -1,10 +1,26 @@
-add_executable(landsim main.cpp run_folder.cpp json_text.cpp processes.cpp launch.cpp distributed.cpp design_report.cpp
-                       flare_zone_report.cpp takeover_report.cpp optimize_command.cpp checkpoint.cpp
-                       resume_command.cpp security_command.cpp
+# The run folder's files (manifest, summary, the summary table): `landsim` and the distributed runtime both write them.
+add_library(landsim_run_folder STATIC run_folder.cpp json_text.cpp)
+target_link_libraries(landsim_run_folder PUBLIC landsim_simulation)
+target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")
+
+# The distributed runtime (runtime_module.hpp): a module `landsim` loads on its first distributed command, so that its
+# in-process commands never load Fast DDS (issue 14). -Bsymbolic: the module's calls stay inside it.
+add_library(landsim_runtime MODULE distributed.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
+                                   optimize_command.cpp security_command.cpp runtime_entry.cpp)
+target_link_libraries(landsim_runtime PRIVATE landsim_run_folder landsim_service_common landsim_sim
+                                              landsim_trajopt_client CLI11::CLI11 yaml-cpp)
+target_link_options(landsim_runtime PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
+set_target_properties(landsim_runtime PROPERTIES PREFIX "" OUTPUT_NAME landsim-runtime
+                                                 LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_report.cpp flare_zone_report.cpp
+                       takeover_report.cpp
                        campaign_command.cpp campaign_pool.cpp campaign_run.cpp campaign_progress.cpp
                        campaign_folder.cpp campaign_limits.cpp campaign_collect.cpp campaign_summary.cpp)
-target_link_libraries(landsim PRIVATE landsim_service_common landsim_sim landsim_campaign landsim_trajopt_client CLI11::CLI11 yaml-cpp)
+target_link_libraries(landsim PRIVATE landsim_run_folder landsim_sim landsim_campaign CLI11::CLI11 yaml-cpp
+                                      spdlog::spdlog ${CMAKE_DL_LIBS})
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}"
                                    LANDSIM_REPORT_SCRIPT="${CMAKE_SOURCE_DIR}/deploy/report/campaign_report.py")
+add_dependencies(landsim landsim_runtime)  # building `landsim` builds what it loads
 # `landsim campaign --slurm` (docs/campaigns.md "On Slurm"): the sbatch scripts and their submission.
 target_sources(landsim PRIVATE campaign_slurm.cpp)

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "distributed.hpp"
+#include "runtime_module.hpp"
 #include "landsim/core/units.hpp"
 #include "landsim/sim/campaign_draw.hpp"
 #include "landsim/sim/desired_trajectory.hpp"
@@ -116,7 +116,7 @@ void fly_campaign_run(const sim::Campaign& c, long run, const std::string& dir, 
     o.quiet = true;
     o.result = &result;
     s.file = scenario_file;
-    const int code = run_distributed(s, o);
+    const int code = runtime().run_distributed(s, o);
     if (code != 0 && code != 3) {
       for (const auto& variant : c.variants)
         rows.push_back(row(c, run, variant, values, {"failed", "the distributed run ended with exit " +

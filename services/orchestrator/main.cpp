@@ -25,11 +25,8 @@
 #include "design_report.hpp"
 #include "flare_zone_report.hpp"
 #include "takeover_report.hpp"
-#include "distributed.hpp"
-#include "optimize_command.hpp"
-#include "resume_command.hpp"
 #include "run_folder.hpp"
-#include "security_command.hpp"
+#include "runtime_module.hpp"
 #include "usage_error.hpp"
 
 namespace {
@@ -222,12 +219,12 @@ int main(int argc, char** argv) {
       }
       if (in_process) return run_in_process(s, out, manifest_lines);
       dist.out = out;
-      return orchestrator::run_distributed(s, dist);
+      return orchestrator::runtime().run_distributed(s, dist);
     }
-    if (*optimize_cmd) return orchestrator::optimize(optimize_options);
+    if (*optimize_cmd) return orchestrator::runtime().optimize(optimize_options);
     if (*campaign_cmd) return orchestrator::campaign(campaign_options);
-    if (*resume_cmd) return orchestrator::resume(resume_options);
-    if (*permissions_cmd) return orchestrator::security_permissions(permissions_options);
+    if (*resume_cmd) return orchestrator::runtime().resume(resume_options);
+    if (*permissions_cmd) return orchestrator::runtime().security_permissions(permissions_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

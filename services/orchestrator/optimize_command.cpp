@@ -143,26 +143,6 @@ std::chrono::milliseconds ms(double seconds) { return std::chrono::milliseconds(
 
 }  // namespace
 
-CLI::App* add_optimize_command(CLI::App& app, OptimizeOptions& o) {
-  auto* cmd = app.add_subcommand("optimize", "send one request to landsim-trajopt and print the reply (docs/trajopt.md)");
-  cmd->add_option("kind", o.kind, "ship_guidance | glideslope_capture | identify_criterion | desired_trajectory")
-      ->required();
-  cmd->add_option("--param,-p", o.params, "name=value (SI units), repeatable or comma-separated")->delimiter(',');
-  cmd->add_option("--params-file", o.params_file, "YAML map of name: value")->check(CLI::ExistingFile);
-  cmd->add_option("--record", o.record, "identify_criterion: CSV of t, 12 states, 4 controls")->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", o.scenario, "the scenario of the trajopt started here (desired_trajectory)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--domain", o.domain, "DDS domain id (default: a free one, with a trajopt of our own)")
-      ->check(CLI::Range(0, 232));
-  cmd->add_flag("--attach", o.attach, "require a trajopt already answering on --domain (start none)");
-  cmd->add_option("--connect-timeout", o.connect_timeout, "s to look for a trajopt before starting one")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--timeout", o.timeout, "s to wait for the reply")->check(CLI::PositiveNumber);
-  cmd->add_option("--trajectory-csv", o.trajectory_csv, "write the trajectory (t, x, y, z, heading) to this CSV");
-  cmd->add_flag("--quiet", o.quiet, "no progress lines");
-  return cmd;
-}
-
 int optimize(const OptimizeOptions& o) {
   if (o.attach && o.domain < 0) {
     std::cerr << "landsim optimize: --attach needs --domain\n";

@@ -59,13 +59,6 @@ int run_distributed(const sim::Scenario& s, const DistributedOptions& options) {
   }
 }
 
-CLI::App* add_resume_command(CLI::App& app, ResumeOptions& o) {
-  auto* cmd = app.add_subcommand("resume", "go on with a run started with --checkpoint-every from its last checkpoint");
-  cmd->add_option("run", o.run, "the run folder (landsim run --out)")->required();
-  cmd->add_flag("--quiet", o.quiet, "no progress lines");
-  return cmd;
-}
-
 int resume(const ResumeOptions& r) {
   if (!fs::exists(run_file(r.run)))
     throw UsageError(r.run + ": not a run started with --checkpoint-every (no " + run_file(r.run) + ")");

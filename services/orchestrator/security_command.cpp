@@ -8,17 +8,6 @@
 
 namespace landsim::orchestrator {
 
-CLI::App* add_security_permissions_command(CLI::App& app, SecurityPermissionsOptions& o) {
-  auto* cmd = app.add_subcommand("security-permissions",
-                                 "print an identity's DDS Security permissions from the topology (docs/security.md)");
-  cmd->add_flag("--list", o.list, "print the identities a certificates folder holds, one a line");
-  cmd->add_option("identity", o.identity, "a role (plant, …) or 'consumer'");
-  cmd->add_option("--subject", o.subject, "the subject of the identity's certificate, RFC 2253 (CN=landsim-plant)");
-  cmd->add_option("--not-before", o.not_before, "valid from, UTC (2026-12-16T17:00:00)");
-  cmd->add_option("--not-after", o.not_after, "valid until, UTC");
-  return cmd;
-}
-
 int security_permissions(const SecurityPermissionsOptions& o) {
   if (o.list) {
     for (const auto& id : landsim::dds::identities()) std::cout << id << "\n";

@@ -254,6 +254,8 @@ int main(int argc, char** argv) try {
     throw std::runtime_error("the run folder '" + options.out + "' holds a finished run (summary.json): give another " +
                              "--out, or remove that run's files (landsim run --force does)");
   const sim::Scenario s = sim::load_scenario(options.scenario);
+  // A recorder started by hand may come before the orchestrator that makes the folder.
+  std::filesystem::create_directories(options.out);
   landsim::dds::Service service(options);
   try {
     return record(service, s, options.out);

@@ -19,6 +19,7 @@ const char* const kServices[] = {"atmosphere", "plant", "autopilot", "pilot", "r
 std::string landsim_with_stand_ins(const std::string& dir) {
   fs::create_directories(dir + "/bin");
   fs::copy_file(harness::bin("landsim"), dir + "/bin/landsim");
+  fs::copy_file(harness::bin("landsim-runtime.so"), dir + "/bin/landsim-runtime.so");  // its distributed half
   for (const char* s : kServices) {
     const std::string path = dir + "/bin/landsim-" + s;
     std::ofstream(path) << "#!/bin/sh\ntouch '" << dir << "/started-" << s << "'\nexit 1\n";

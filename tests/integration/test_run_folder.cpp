@@ -5,6 +5,7 @@
 #include <sys/mount.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include "harness.hpp"
@@ -99,6 +100,26 @@ TEST(RunFolder, ARunKilledMidWayLeavesNoSummaryNotEvenAnEarlierRunsOne) {
     EXPECT_NE(read_file(out_dir + "/manifest.txt").find(in_process ? "mode in-process" : "mode distributed"),
               std::string::npos);
   }
+}
+
+// Issue 14: Fast DDS and OpenSSL are the distributed runtime's (build/bin/landsim-runtime.so, loaded by a distributed
+// command); an in-process run maps neither. The dynamic loader says what it loads (LD_DEBUG=files, on stderr).
+TEST(RunFolder, AnInProcessRunLoadsNoDdsAndADistributedOneLoadsTheRuntimeModule) {
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "elevator_step.yaml", 1);
+  setenv("LD_DEBUG", "files", 1);
+  std::string local, distributed;
+  const int in_process = run({bin("landsim"), "run", file, "--in-process", "--out", dir + "/local"}, &local, dir);
+  const int over_dds = run({bin("landsim"), "run", file, "--out", dir + "/dds", "--quiet"}, &distributed, dir);
+  unsetenv("LD_DEBUG");
+  ASSERT_EQ(in_process, 0) << local;
+  ASSERT_EQ(over_dds, 0) << distributed;
+  for (const char* library : {"libfastrtps", "libssl", "libcrypto", "landsim-runtime.so"})
+    EXPECT_EQ(local.find(library), std::string::npos) << library << " loaded by the in-process run";
+  for (const char* library : {"libfastrtps", "landsim-runtime.so"})
+    EXPECT_NE(distributed.find(library), std::string::npos) << library << " not loaded by the distributed run";
+  EXPECT_EQ(read_file(dir + "/local/vehicle_1.csv"), read_file(dir + "/dds/vehicle_1.csv"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunFolder, AFolderHoldingAnotherRunIsRefusedBeforeAnythingStartsUnlessForced) {

@@ -1,0 +1,47 @@
+// The command lines of the commands whose work is in the distributed runtime's module (runtime_module.hpp):
+// `landsim` parses them without loading DDS.
+#include "optimize_command.hpp"
+#include "resume_command.hpp"
+#include "security_command.hpp"
+
+namespace landsim::orchestrator {
+
+CLI::App* add_resume_command(CLI::App& app, ResumeOptions& o) {
+  auto* cmd = app.add_subcommand("resume", "go on with a run started with --checkpoint-every from its last checkpoint");
+  cmd->add_option("run", o.run, "the run folder (landsim run --out)")->required();
+  cmd->add_flag("--quiet", o.quiet, "no progress lines");
+  return cmd;
+}
+
+CLI::App* add_optimize_command(CLI::App& app, OptimizeOptions& o) {
+  auto* cmd = app.add_subcommand("optimize", "send one request to landsim-trajopt and print the reply (docs/trajopt.md)");
+  cmd->add_option("kind", o.kind, "ship_guidance | glideslope_capture | identify_criterion | desired_trajectory")
+      ->required();
+  cmd->add_option("--param,-p", o.params, "name=value (SI units), repeatable or comma-separated")->delimiter(',');
+  cmd->add_option("--params-file", o.params_file, "YAML map of name: value")->check(CLI::ExistingFile);
+  cmd->add_option("--record", o.record, "identify_criterion: CSV of t, 12 states, 4 controls")->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", o.scenario, "the scenario of the trajopt started here (desired_trajectory)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--domain", o.domain, "DDS domain id (default: a free one, with a trajopt of our own)")
+      ->check(CLI::Range(0, 232));
+  cmd->add_flag("--attach", o.attach, "require a trajopt already answering on --domain (start none)");
+  cmd->add_option("--connect-timeout", o.connect_timeout, "s to look for a trajopt before starting one")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", o.timeout, "s to wait for the reply")->check(CLI::PositiveNumber);
+  cmd->add_option("--trajectory-csv", o.trajectory_csv, "write the trajectory (t, x, y, z, heading) to this CSV");
+  cmd->add_flag("--quiet", o.quiet, "no progress lines");
+  return cmd;
+}
+
+CLI::App* add_security_permissions_command(CLI::App& app, SecurityPermissionsOptions& o) {
+  auto* cmd = app.add_subcommand("security-permissions",
+                                 "print an identity's DDS Security permissions from the topology (docs/security.md)");
+  cmd->add_flag("--list", o.list, "print the identities a certificates folder holds, one a line");
+  cmd->add_option("identity", o.identity, "a role (plant, …) or 'consumer'");
+  cmd->add_option("--subject", o.subject, "the subject of the identity's certificate, RFC 2253 (CN=landsim-plant)");
+  cmd->add_option("--not-before", o.not_before, "valid from, UTC (2026-12-16T17:00:00)");
+  cmd->add_option("--not-after", o.not_after, "valid until, UTC");
+  return cmd;
+}
+
+}  // namespace landsim::orchestrator

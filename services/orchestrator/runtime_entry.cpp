@@ -1,0 +1,8 @@
+// The distributed runtime module's entry point (runtime_module.hpp).
+#include "runtime_module.hpp"
+
+extern "C" const landsim::orchestrator::RuntimeModule* landsim_runtime_module() {
+  using namespace landsim::orchestrator;
+  static const RuntimeModule module{&run_distributed, &resume, &optimize, &security_permissions};
+  return &module;
+}
