@@ -47,6 +47,7 @@ bench: build
 	$(BUILD)/tests/bench/bench_guidance
 	$(BUILD)/tests/bench/bench_optim
 	$(BUILD)/tests/bench/bench_trajopt 1000
+	tests/bench/in_process.sh $(BUILD)
 	tests/bench/distributed.sh $(BUILD)
 
 clean:

@@ -20,3 +20,7 @@ add_executable(bench_trajopt bench_trajopt.cpp)
 target_link_libraries(bench_trajopt PRIVATE landsim_trajopt_client landsim_guidance)
 target_compile_definitions(bench_trajopt PRIVATE LANDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(bench_trajopt landsim-trajopt)
+
+# Every command of `make bench` run short (tests/bench/smoke.sh): none of them can rot; no timing asserted.
+add_test(NAME Bench.EveryBenchmarkCommandRuns COMMAND ${PROJECT_SOURCE_DIR}/tests/bench/smoke.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Bench.EveryBenchmarkCommandRuns PROPERTIES TIMEOUT 900)

@@ -13,6 +13,13 @@ using namespace landsim;
 
 namespace {
 
+// The default scenario's trim point, flown level.
+airframe::TrimRequest level_trim(const sim::Scenario& x) {
+  airframe::TrimRequest req = *x.vehicles.front().trim;
+  req.flight_path = 0;
+  return req;
+}
+
 // The default scenario flown level at 300 m for 150 s, in moderate Dryden turbulence with a crosswind.
 const sim::Scenario& scenario() {
   static const sim::Scenario s = [] {
@@ -21,8 +28,7 @@ const sim::Scenario& scenario() {
     mean.at_reference = {-5, 0, 3};
     x.atmosphere.wind = atmosphere::WindField(mean, atmosphere::DrydenField(11, 30 * units::kKnot), {});
     sim::Vehicle& v = x.vehicles.front();
-    airframe::TrimRequest req = *v.trim;
-    req.flight_path = 0;
+    airframe::TrimRequest req = level_trim(x);
     req.environment.wind = x.atmosphere.wind.at({req.x, req.height, req.z}, 0.0);
     const auto t = airframe::trim(x.aircraft, x.config(v), req);
     v.initial_state = t.x;
@@ -51,11 +57,13 @@ BENCHMARK(BM_Run150s)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The same flight in still air: the plant alone, without the turbulence field's 512 Fourier modes a frame.
 void BM_Run150sStillAir(benchmark::State& state) {
-  sim::Scenario s = scenario();
+  sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/default.yaml");
+  s.end_time = scenario().end_time;
+  s.frame = scenario().frame;
+  s.stop_at_touchdown = false;
   s.atmosphere.wind = {};
   sim::Vehicle& v = s.vehicles.front();
-  airframe::TrimRequest req = *v.trim;
-  req.flight_path = 0;
+  airframe::TrimRequest req = level_trim(s);
   req.environment = {};
   const auto t = airframe::trim(s.aircraft, s.config(v), req);
   v.initial_state = t.x;
