@@ -76,7 +76,8 @@ FixedStepIntegrator::FixedStepIntegrator(int size, Rhs rhs, Event event) : impl_
   impl_->size = size;
   impl_->rhs = std::move(rhs);
   impl_->event = std::move(event);
-  for (auto* v : {&impl_->k1, &impl_->k2, &impl_->k3, &impl_->k4, &impl_->stage}) v->assign(static_cast<std::size_t>(size), 0.0);
+  for (auto* v : {&impl_->k1, &impl_->k2, &impl_->k3, &impl_->k4, &impl_->stage})
+    v->assign(static_cast<std::size_t>(size), 0.0);
   check(SUNContext_Create(nullptr, &impl_->ctx), "SUNContext_Create");
   impl_->y = N_VNew_Serial(size, impl_->ctx);
   std::fill_n(N_VGetArrayPointer(impl_->y), size, 0.0);

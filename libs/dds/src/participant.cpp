@@ -179,7 +179,7 @@ bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::mi
     const auto next = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
     if (poll_.count() > 0) {
       lock.unlock();
-      std::this_thread::sleep_until(std::min<std::chrono::steady_clock::time_point>(next, std::chrono::steady_clock::now() + poll_));
+      std::this_thread::sleep_until(std::min(next, std::chrono::steady_clock::now() + poll_));
       lock.lock();
     } else {
       cv_.wait_until(lock, next);
