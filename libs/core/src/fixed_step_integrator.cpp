@@ -16,17 +16,17 @@ void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("ARKode: ") + what + " failed with flag " + std::to_string(flag));
 }
 
+// The classical RK4 weights, for ARKode's tableau and the step by hand.
+constexpr double kB1 = 1.0 / 6.0, kB2 = 1.0 / 3.0;
+
 // The classical RK4 Butcher tableau (not among ARKode's built-in ERK tables).
 ARKodeButcherTable classical_rk4(SUNContext) {
   const sunrealtype c[4] = {0.0, 0.5, 0.5, 1.0};
   const sunrealtype a[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1.0, 0};
-  const sunrealtype b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+  const sunrealtype b[4] = {kB1, kB2, kB2, kB1};
   return ARKodeButcherTable_Create(4, 4, 0, const_cast<sunrealtype*>(c), const_cast<sunrealtype*>(a),
                                    const_cast<sunrealtype*>(b), nullptr);
 }
-
-// The classical RK4 tableau's nodes and weights, as classical_rk4 gives them to ARKode.
-constexpr double kB1 = 1.0 / 6.0, kB2 = 1.0 / 3.0;
 
 }  // namespace
 
