@@ -10,6 +10,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# The math functions' results without errno (nothing here reads it after sin, pow, sqrt …): the same bits, but the
+# compiler may then treat them as pure — one sincos for the sin θ the kinematics and the rotation matrix both take,
+# sqrt as one instruction (issue 14, docs/runtime.md "In one process").
+add_compile_options(-fno-math-errno)
 # Position-independent code throughout: the static libraries go into the distributed runtime's module too
 # (services/orchestrator/runtime_module.hpp).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "landsim/core/units.hpp"
+#include "dryden_modes.hpp"
 
 namespace landsim::atmosphere {
 namespace {
@@ -50,16 +51,16 @@ DrydenScales dryden_scales(double height, double wind_at_20ft) {
   return s;
 }
 
-DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int modes) : wind_at_20ft_(wind_at_20ft) {
+DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int mode_count) : wind_at_20ft_(wind_at_20ft) {
   std::mt19937_64 rng(seed);
   // Padded to whole blocks of unit() with modes of no amplitude, which add exactly nothing.
-  const int rows = (modes + kBlock - 1) / kBlock * kBlock;
+  const int rows = (mode_count + modes::kBlock - 1) / modes::kBlock * modes::kBlock;
   wavevectors_ = Eigen::MatrixX3d::Zero(rows, 3);
   amplitudes_ = Eigen::MatrixX3d::Zero(rows, 3);
   phases_ = Eigen::ArrayXd::Zero(rows);
   // Each mode carries an equal share of the kinetic energy: ⟨|u|²⟩ = 3 for the unit field.
-  const double amplitude = std::sqrt(6.0 / modes);
-  for (int n = 0; n < modes; ++n) {
+  const double amplitude = std::sqrt(6.0 / mode_count);
+  for (int n = 0; n < mode_count; ++n) {
     const double k = sample_wavenumber(uniform(rng));
     const double cos_t = 2.0 * uniform(rng) - 1.0, phi = 2.0 * M_PI * uniform(rng);
     const double sin_t = std::sqrt(1.0 - cos_t * cos_t);
@@ -73,39 +74,31 @@ DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int modes) : w
   }
 }
 
-Eigen::Vector3d DrydenField::unit(const Eigen::Vector3d& p) const {
-  // Σ a_n·cos(k_n·p + φ_n), kBlock modes at a time in fixed-size arrays on the stack (no allocation a call),
-  // each component of the modes one vector operation. The phases are reduced to [−π, π] in double, then the
-  // cosines taken in single precision by Eigen's packet cosine (4 an instruction with SSE2; issue 14: libm's
-  // scalar cosf, and the allocations, were a quarter of a turbulent run): the turbulence is a random field,
-  // 1e-7 relative error in a mode is immaterial, and the same inputs give the same bits.
-  using Doubles = Eigen::Array<double, kBlock, 1>;
-  using Floats = Eigen::Array<float, kBlock, 1>;
-  // Round to nearest by adding and removing 1.5·2^52 (exact in IEEE double for |x| < 2^51): plain adds that
-  // vectorize on any x86-64, unlike round() without SSE4.1.
-  constexpr double kRound = 6755399441055744.0;
-  Doubles sx = Doubles::Zero(), sy = Doubles::Zero(), sz = Doubles::Zero();
-  const int modes = static_cast<int>(phases_.size());
-  for (int first = 0; first < modes; first += kBlock) {
-    const Doubles phase = wavevectors_.col(0).segment<kBlock>(first).array() * p.x() +
-                          wavevectors_.col(1).segment<kBlock>(first).array() * p.y() +
-                          wavevectors_.col(2).segment<kBlock>(first).array() * p.z() + phases_.segment<kBlock>(first);
-    const Doubles turns = ((phase * (0.5 / M_PI)) + kRound) - kRound;
-    const Floats reduced = (phase - (2.0 * M_PI) * turns).cast<float>();
-    const Floats cf = reduced.cos();
-    const Doubles c = cf.cast<double>();
-    sx += amplitudes_.col(0).segment<kBlock>(first).array() * c;
-    sy += amplitudes_.col(1).segment<kBlock>(first).array() * c;
-    sz += amplitudes_.col(2).segment<kBlock>(first).array() * c;
-  }
-  return {sx.sum(), sy.sum(), sz.sum()};
+modes::Table DrydenField::table() const {
+  return {wavevectors_.col(0).data(), wavevectors_.col(1).data(), wavevectors_.col(2).data(),
+          amplitudes_.col(0).data(),  amplitudes_.col(1).data(),  amplitudes_.col(2).data(),
+          phases_.data(),             static_cast<int>(phases_.size())};
 }
+
+const modes::Sums& DrydenField::sums() {
+  static const modes::Sums chosen = modes::avx2_runs() ? modes::avx2_sums() : modes::baseline_sums();
+  return chosen;
+}
+
+Eigen::Vector3d DrydenField::unit(const Eigen::Vector3d& p) const { return sums().all(table(), p); }
+
+Eigen::Vector3d DrydenField::unit_on(VectorIsa isa, const Eigen::Vector3d& p) const {
+  return (isa == VectorIsa::kAvx2 ? modes::avx2_sums() : modes::baseline_sums()).all(table(), p);
+}
+
+bool DrydenField::runs_on(VectorIsa isa) { return isa == VectorIsa::kBaseline || modes::avx2_runs(); }
 
 Eigen::Vector3d DrydenField::at(const Eigen::Vector3d& position, double height) const {
   if (wind_at_20ft_ == 0.0) return Eigen::Vector3d::Zero();
   const DrydenScales s = dryden_scales(height, wind_at_20ft_);
-  const Eigen::Vector3d horizontal = unit(position / s.length_u);
-  const double vertical = unit(position / s.length_w)[1];
+  const modes::Table t = table();
+  const Eigen::Vector3d horizontal = sums().horizontal(t, position / s.length_u);
+  const double vertical = sums().vertical(t, position / s.length_w)[1];
   return {s.sigma_u * horizontal[0], s.sigma_w * vertical, s.sigma_u * horizontal[2]};
 }
 

@@ -13,6 +13,7 @@
 #include "landsim/sim/touchdown_evaluation.hpp"
 #include "landsim/sim/vehicle_recording.hpp"
 #include "landsim/sim/vehicle_frame.hpp"
+#include "landsim/sim/vehicle_step.hpp"
 
 namespace landsim::sim {
 
@@ -87,16 +88,19 @@ struct VehicleRun {
       if (in.engaged) u = pilot_u;
     }
     const atmosphere::AirData& air = in.air;
-    const auto sample = [&](long step, double time) {
-      Sample r = make_sample(v.id, step, time, x, u, air, derive(s, v, x, u, air));
+    const auto sample = [&](long step, double time, const Derived& d) {
+      Sample r = make_sample(v.id, step, time, x, u, air, d);
       r.pilot_engaged = engaged == ControlRole::kPilot;
       return r;
     };
-    recording.frame(sample(k, t), in.ship);
-    const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air);  // an end before the integration keeps state k
+    const airframe::Evaluation<double> at_k = evaluation(s, v, x, u, air);
+    recording.frame(sample(k, t, derived(s, x, at_k)), in.ship);
+    // An end before the integration keeps state k.
+    const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air, at_k);
     flown = u;
     if (!out.end) return;
-    if (*out.end == EndReason::kTouchdown) recording.frame(sample(k + 1, out.t), in.ship);  // inside frame k
+    if (*out.end == EndReason::kTouchdown)  // inside frame k
+      recording.frame(sample(k + 1, out.t, derive(s, v, x, u, air)), in.ship);
     result = recording.finish(*out.end, out.message);
     done = true;
   }

@@ -9,9 +9,14 @@ namespace landsim::sim {
 
 FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
                        const atmosphere::AirData& air) {
+  return fly_frame(s, v, plant, k, x, u, air, evaluation(s, v, x, u, air));
+}
+
+FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
+                       const atmosphere::AirData& air, const airframe::Evaluation<double>& at_k) {
   const double t = static_cast<double>(k) * s.frame;
   FrameOutcome out{std::nullopt, {}, t};
-  if (auto bad = divergence(s, v, t, k, x, u, air)) {
+  if (auto bad = divergence(s, v, t, k, x, at_k)) {
     out.end = EndReason::kDiverged;
     out.message = std::move(*bad);
     return out;

@@ -33,13 +33,16 @@ airframe::TrimResult glideslope_trim(const Scenario& s, const Vehicle& v, double
 }
 
 Derived derive(const Scenario& s, const Vehicle& v, const State& x, const Controls& u, const atmosphere::AirData& air) {
-  const auto e = evaluation(s, v, x, u, air);
+  return derived(s, x, evaluation(s, v, x, u, air));
+}
+
+Derived derived(const Scenario& s, const State& x, const airframe::Evaluation<double>& e) {
   return {e.alpha, e.beta, e.airspeed, e.normal_load_factor, airframe::main_gear_height(x, s.aircraft), e.xdot[kYg]};
 }
 
 std::optional<std::string> divergence(const Scenario& s, const Vehicle& v, double t, long step, const State& x,
-                                      const Controls& u, const atmosphere::AirData& air) {
-  const auto bad = airframe::validity_violation(x, evaluation(s, v, x, u, air), s.aircraft.validity);
+                                      const airframe::Evaluation<double>& e) {
+  const auto bad = airframe::validity_violation(x, e, s.aircraft.validity);
   if (!bad) return std::nullopt;
   std::ostringstream m;
   m << v.name << " diverged at t = " << t << " s (step " << step << "): " << *bad;

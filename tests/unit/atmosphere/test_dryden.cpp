@@ -29,6 +29,25 @@ TEST(DrydenField, SameSeedSameFieldEverywhere) {
   EXPECT_NE(a.at(p, 150), c.at(p, 150));
 }
 
+TEST(DrydenField, TheAvx2SumGivesTheBaselineBitsAndAtTakesTheSameComponents) {
+  // The mode sum is built for two instruction sets and the CPU's is chosen at run time (issue 14): a host with AVX2
+  // and one without must fly the same turbulence, to the bit, for runs spread over hosts to agree.
+  if (!DrydenField::runs_on(DrydenField::VectorIsa::kAvx2)) GTEST_SKIP() << "this CPU or build has no AVX2";
+  const DrydenField d(2026, 30 * kKnot);
+  for (int i = 0; i < 2000; ++i) {
+    // Points over a landing's whole span, normalized positions up to tens of scale lengths.
+    const Eigen::Vector3d p(-40.0 + 0.0371 * i, 0.6 + 0.00113 * i, std::sin(0.37 * i) * 3.0);
+    const Eigen::Vector3d baseline = d.unit_on(DrydenField::VectorIsa::kBaseline, p);
+    const Eigen::Vector3d avx2 = d.unit_on(DrydenField::VectorIsa::kAvx2, p);
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(baseline[c], avx2[c]) << "point " << i << ", component " << c;
+  }
+  // at() sums only the components it takes (horizontal at p/L_u, vertical at p/L_w): the same as unit()'s.
+  const Eigen::Vector3d p(-3000, 150, 20);
+  const DrydenScales s = dryden_scales(150, 30 * kKnot);
+  const Eigen::Vector3d gust = d.at(p, 150), h = d.unit(p / s.length_u), v = d.unit(p / s.length_w);
+  EXPECT_EQ(gust, Eigen::Vector3d(s.sigma_u * h[0], s.sigma_w * v[1], s.sigma_u * h[2]));
+}
+
 TEST(DrydenField, UnitFieldHasUnitVarianceAndDrydenCorrelation) {
   // Along a line, the longitudinal correlation of the Dryden field is exp(−r/L) and the transverse one
   // (1 − r/(2L))·exp(−r/L) (L = 1 for the unit field). Averaged over many independent fields.

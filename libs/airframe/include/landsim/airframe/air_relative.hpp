@@ -10,6 +10,7 @@ namespace landsim::airframe {
 
 template <class T>
 struct AirRelative {
+  EulerTrig<T> euler;  // of ψ, ϑ, γ
   Matrix3<T> body_to_earth;
   Vector3<T> wind_body;  // the wind in body axes
   Vector3<T> velocity;   // Va, body axes
@@ -22,7 +23,8 @@ AirRelative<T> air_relative(const StateVector<T>& x, const Eigen::Vector3d& wind
   using std::atan2;
   using std::sqrt;
   AirRelative<T> a;
-  a.body_to_earth = body_to_earth(x[kPsi], x[kTheta], x[kGamma]);
+  a.euler = euler_trig(x[kPsi], x[kTheta], x[kGamma]);
+  a.body_to_earth = body_to_earth(a.euler);
   a.wind_body = a.body_to_earth.transpose() * wind.cast<T>();
   a.velocity = Vector3<T>(x[kVx], x[kVy], x[kVz]) - a.wind_body;
   a.airspeed = sqrt(a.velocity.squaredNorm());

@@ -44,17 +44,12 @@ struct Evaluation {
 template <class T>
 Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const Environment& env,
                        const Aircraft& ac, const Configuration& cfg, const ModelOptions& opt = {}) {
-  using std::cos;
-  using std::pow;
-  using std::sin;
   using std::sqrt;
-  using std::tan;
   const Coefficients& c = cfg.coefficients;
   Evaluation<T> e;
 
   const Vector3<T> v(x[kVx], x[kVy], x[kVz]);
   const Vector3<T> w(x[kWx], x[kWy], x[kWz]);
-  const T theta = x[kTheta], gamma = x[kGamma];
 
   // Air-relative velocity in body axes (SPEC §2): ground velocity − wind rotated into body axes.
   const AirRelative<T> air = air_relative(x, env.wind);
@@ -68,12 +63,15 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   e.alpha_fuselage = air.alpha_fuselage;  // SPEC §0: α = −atan(Vya/Vxa)
   e.alpha = e.alpha_fuselage + ac.wing_setting;
   e.beta = air.beta;
-  const T ca = cos(e.alpha_fuselage), sa = sin(e.alpha_fuselage);
+  // cos αф, sin αф of αф = −atan2(Vya, Vxa), as the components over their norm: no trigonometry (issue 14).
+  const T ca = va[0] / vxy, sa = -va[1] / vxy;
 
   e.density = env.held_density ? T(*env.held_density) : atmosphere::density(env.density, x[kYg]);
   e.dynamic_pressure = 0.5 * e.density * V * V;
   const T qs = e.dynamic_pressure * ac.wing_area;
-  e.thrust = u[kThrottle] * ac.thrust_max * pow(e.density / kSeaLevelDensity, 0.75);  // [A] §2
+  // [A] §2: P = δT·Pmax·(ρ/ρ0)^0.75, the power as √(r·√r): two instructions instead of pow (issue 14).
+  const T density_ratio = e.density / kSeaLevelDensity;
+  e.thrust = u[kThrottle] * ac.thrust_max * sqrt(density_ratio * sqrt(density_ratio));
   const T thrust_x = e.thrust * std::cos(ac.thrust_angle), thrust_y = e.thrust * std::sin(ac.thrust_angle);
 
   // Rates in the semi-body axes, where the moment coefficients are defined ([A]: M_x1 = M_x·cos αφ + M_y·sin αφ …).
@@ -93,7 +91,7 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   auto body_y = [&](const T& lift) { return drag * sa + lift * ca; };  // Y1 = X sin αφ + Y cos αφ
 
   const T g = kGravity;
-  const T st = sin(theta), ct = cos(theta), sg = sin(gamma), cg = cos(gamma);
+  const T &st = air.euler.st, &ct = air.euler.ct, &sg = air.euler.sg, &cg = air.euler.cg;
   auto accelerations = [&](const T& lift) {
     Vector3<T> a;
     a[0] = (thrust_x - body_x(lift)) / ac.mass + w[2] * v[1] - w[1] * v[2] - g * st;
@@ -150,7 +148,7 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   e.xdot << vdot[0], vdot[1], vdot[2], wdot[0], wdot[1], wdot[2],  //
       yaw_pitch / ct,                                               // ψ̇
       w[2] * cg + w[1] * sg,                                        // ϑ̇
-      w[0] - yaw_pitch * tan(theta),                                // γ̇
+      w[0] - yaw_pitch * (st / ct),                                 // γ̇ (tan ϑ)
       pos_dot[0], pos_dot[1], pos_dot[2];
   return e;
 }

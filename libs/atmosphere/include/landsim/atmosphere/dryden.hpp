@@ -12,6 +12,10 @@
 #include <cstdint>
 
 namespace landsim::atmosphere {
+namespace modes {
+struct Table;
+struct Sums;
+}  // namespace modes
 
 // MIL-F-8785C low-altitude intensities by the wind speed at 20 ft: light 15 kt, moderate 30 kt, severe 45 kt.
 struct DrydenScales {
@@ -26,7 +30,7 @@ DrydenScales dryden_scales(double height, double wind_at_20ft);
 
 class DrydenField {
  public:
-  DrydenField(std::uint64_t seed, double wind_at_20ft, int modes = 256);
+  DrydenField(std::uint64_t seed, double wind_at_20ft, int mode_count = 256);
 
   // Gust velocity (runway axes X, Y up, Z) at a position (runway axes, m) that the mean-wind advection has
   // already been taken out of (see WindField).
@@ -35,8 +39,16 @@ class DrydenField {
   // The unit field (σ = 1, L = 1) at a normalized position: for tests of the spectrum.
   Eigen::Vector3d unit(const Eigen::Vector3d& p) const;
 
+  // The mode sum is built for two instruction sets and the CPU's chosen once (src/dryden_modes.hpp); both give the
+  // same bits. For the test that compares them: whether one runs here, and the unit field by one of them.
+  enum class VectorIsa { kBaseline, kAvx2 };
+  static bool runs_on(VectorIsa isa);
+  Eigen::Vector3d unit_on(VectorIsa isa, const Eigen::Vector3d& p) const;
+
  private:
-  static constexpr int kBlock = 16;  // modes summed at a time by unit()
+  // at() takes the horizontal components at p/L_u and the vertical one at p/L_w: each sum only those it needs.
+  static const modes::Sums& sums();
+  modes::Table table() const;
   double wind_at_20ft_;
   // One row per Fourier mode: wavevector k (units of 1/L), amplitude ⟂ k, phase; each component's column
   // contiguous, so a component of every mode is one vector operation.

@@ -20,6 +20,10 @@ struct FrameOutcome {
 // integration, with kTouchdown after it when the main gear touched inside the frame.
 FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
                        const atmosphere::AirData& air);
+// The same with the airframe's evaluation at state k in air k already made (sim::evaluation): the in-process runner
+// records its derived outputs from the one it checks (issue 14: an evaluation is a sixth of a frame's airframe).
+FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& plant, long k, State& x, const Controls& u,
+                       const atmosphere::AirData& air, const airframe::Evaluation<double>& at_k);
 
 // The state and controls at step 0: the trim of the scenario's request in the air the atmosphere gives at the trim
 // point at t = 0 (AirData(i, −1) in a distributed run), or the scenario's given state.

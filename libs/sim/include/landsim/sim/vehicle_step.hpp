@@ -24,9 +24,11 @@ struct Derived {
   double alpha = 0, beta = 0, airspeed = 0, normal_load_factor = 0, gear_height = 0, climb_rate = 0;
 };
 Derived derive(const Scenario& s, const Vehicle& v, const State& x, const Controls& u, const atmosphere::AirData& air);
+// The same from the airframe's evaluation e at state x, made once for the record and the validity check.
+Derived derived(const Scenario& s, const State& x, const airframe::Evaluation<double>& e);
 
 // Whether the state may go on (validity range, finite): the message names vehicle, time and what is wrong.
 std::optional<std::string> divergence(const Scenario& s, const Vehicle& v, double t, long step, const State& x,
-                                      const Controls& u, const atmosphere::AirData& air);
+                                      const airframe::Evaluation<double>& e);
 
 }  // namespace landsim::sim
