@@ -1,7 +1,7 @@
 # libs/sim in three parts, so that each service links only what it uses:
 # the scenario and aircraft files (YAML kept private: src/fields.hpp) …
 add_library(landsim_scenario src/quantity.cpp src/fields.cpp src/aircraft_file.cpp src/scenario.cpp src/scenario_overrides.cpp
-                              src/campaign_file.cpp src/campaign_draw.cpp)
+                              src/campaign_file.cpp src/campaign_draw.cpp src/deployment_file.cpp)
 target_include_directories(landsim_scenario PUBLIC include)
 find_package(Boost 1.74 REQUIRED)  # the campaign's inverse distribution functions (campaign_draw.cpp)
 target_link_libraries(landsim_scenario PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship

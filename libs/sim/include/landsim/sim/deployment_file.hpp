@@ -1,0 +1,46 @@
+#pragma once
+// A deployment file (deploy/deployments/*.yaml, docs/deployment.md; issue 15): the hosts of a run spread over
+// machines — each by name and address, with the services it runs — the host of the orchestrator, the Fast DDS
+// discovery servers (a primary and a backup, each on a host and port), the transport between hosts and the lease
+// after which a participant not heard from is gone. Everything is checked when the file is read, so that a bad file
+// is refused naming file, line and field before anything starts.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace landsim::sim {
+
+struct DeploymentHost {
+  std::string name;     // a word: the --host of `landsim host`
+  std::string address;  // IPv4, dotted: its services' UDP locators and interface
+  std::vector<std::string> services;  // the services it runs (role names of the topology)
+  int line = 0;         // in the deployment file
+};
+
+struct DiscoveryServer {
+  std::string host;     // a host of the file
+  std::string address;  // the host's
+  int port = 11811;     // UDP
+  int id = 0;           // the server's id for `fastdds discovery -i`: 0 the primary, 1 the backup
+};
+
+enum class HostTransport { kUdp, kTcp };
+
+struct Deployment {
+  std::string file, description;
+  std::vector<DeploymentHost> hosts;  // in the file's order
+  std::string orchestrator;           // the host `landsim run --deployment` runs on
+  DiscoveryServer primary;
+  std::optional<DiscoveryServer> backup;
+  HostTransport transport = HostTransport::kUdp;
+  double lease = 10.0;                // s: a participant not heard from for this long is gone
+
+  const DeploymentHost* host(const std::string& name) const;  // none for a name not in the file
+  const DeploymentHost* host_of(const std::string& service) const;  // the host that runs a service; none if none
+};
+
+// Reads and checks a deployment file. known_services: the services a host may name (the topology's role names,
+// given by the caller: this library knows no DDS). Throws InputError.
+Deployment load_deployment(const std::string& file, const std::vector<std::string>& known_services);
+
+}  // namespace landsim::sim

@@ -1,0 +1,71 @@
+// The deployment file (issue 15, docs/deployment.md): the shipped one reads, and every mistake is refused naming
+// file, line and field.
+#include <gtest/gtest.h>
+
+#include "landsim/sim/deployment_file.hpp"
+#include "landsim/sim/input_error.hpp"
+#include "temp_files.hpp"
+
+namespace {
+
+using namespace landsim::sim;
+
+const std::vector<std::string> kServices{"plant", "atmosphere", "ship", "autopilot", "pilot", "trajopt", "recorder"};
+const std::string kShipped = "deploy/deployments/three_hosts.yaml";
+
+TEST(DeploymentFile, TheShippedThreeHostsRead) {
+  const Deployment d = load_deployment(std::string(LANDSIM_SOURCE_DIR) + "/" + kShipped, kServices);
+  ASSERT_EQ(d.hosts.size(), 3u);
+  EXPECT_EQ(d.hosts[0].name, "plant_host");
+  EXPECT_EQ(d.hosts[1].address, "10.237.0.2");
+  EXPECT_EQ(d.host_of("ship")->name, "world_host");
+  EXPECT_EQ(d.host_of("recorder")->name, "crew_host");
+  EXPECT_EQ(d.host_of("orchestrator"), nullptr);
+  EXPECT_EQ(d.orchestrator, "crew_host");
+  EXPECT_EQ(d.primary.address, "10.237.0.2");
+  EXPECT_EQ(d.primary.port, 11811);
+  EXPECT_EQ(d.primary.id, 0);
+  ASSERT_TRUE(d.backup);
+  EXPECT_EQ(d.backup->address, "10.237.0.3");
+  EXPECT_EQ(d.backup->id, 1);
+  EXPECT_EQ(d.transport, HostTransport::kUdp);
+  EXPECT_EQ(d.lease, 10.0);
+}
+
+// The shipped file with one edit: refused at `line`, naming `field`, saying `words`.
+void expect_refused(const std::string& from, const std::string& to, int line, const std::string& field,
+                    const std::string& words) {
+  const std::string file = write_temp("deployment.yaml", edited(source_file(kShipped), from, to));
+  try {
+    load_deployment(file, kServices);
+    ADD_FAILURE() << "accepted: " << to;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+TEST(DeploymentFile, EveryMistakeNamesFileLineAndField) {
+  expect_refused("address: 10.237.0.2", "address: 10.237.0.300", 11, "hosts[1].address", "not a host's IPv4");
+  expect_refused("address: 10.237.0.2", "address: 10.237.0.1", 11, "hosts[1].address", "host 'plant_host''s already");
+  expect_refused("services: [atmosphere, ship]", "services: [atmosphere, sheep]", 12, "hosts[1].services",
+                 "'sheep' is not a service");
+  expect_refused("services: [atmosphere, ship]", "services: [atmosphere, plant]", 12, "hosts[1].services",
+                 "'plant' runs on host 'plant_host' already");
+  expect_refused("- name: world_host", "- name: plant_host", 10, "hosts[1].name", "a second host named");
+  expect_refused("- name: world_host", "- name: 2world", 10, "hosts[1].name", "not a name");
+  expect_refused("orchestrator: crew_host", "orchestrator: bridge", 16, "orchestrator", "no host 'bridge'");
+  expect_refused("primary: {host: world_host, port: 11811}", "primary: {host: world_host, port: 80}", 18,
+                 "discovery.primary.port", "from 1024 to 65535");
+  expect_refused("backup: {host: crew_host, port: 11812}", "backup: {host: world_host, port: 11811}", 19,
+                 "discovery.backup.port", "elsewhere than the primary");
+  expect_refused("backup: {host: crew_host, port: 11812}", "backup: {host: ship_host}", 19, "discovery.backup.host",
+                 "no host 'ship_host'");
+  expect_refused("transport: udp", "transport: pigeon", 20, "transport", "udp");
+  expect_refused("lease: 10 s", "lease: 10 m", 21, "lease", "");
+  expect_refused("lease: 10 s", "leash: 10 s", 21, "leash", "unknown");
+}
+
+}  // namespace
