@@ -180,6 +180,8 @@ int main(int argc, char** argv) {
   auto* campaign_cmd = orchestrator::add_campaign_command(app, campaign_options);
   orchestrator::SecurityPermissionsOptions permissions_options;
   auto* permissions_cmd = orchestrator::add_security_permissions_command(app, permissions_options);
+  orchestrator::HostOptions host_options;
+  auto* host_cmd = orchestrator::add_host_command(app, host_options);
   CLI11_PARSE(app, argc, argv);
   if (dist.attach && dist.domain < 0) {
     std::cerr << "landsim: --attach needs --domain\n";
@@ -225,6 +227,7 @@ int main(int argc, char** argv) {
     if (*campaign_cmd) return orchestrator::campaign(campaign_options);
     if (*resume_cmd) return orchestrator::runtime().resume(resume_options);
     if (*permissions_cmd) return orchestrator::runtime().security_permissions(permissions_options);
+    if (*host_cmd) return orchestrator::runtime().host(host_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

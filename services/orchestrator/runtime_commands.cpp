@@ -1,5 +1,6 @@
 // The command lines of the commands whose work is in the distributed runtime's module (runtime_module.hpp):
 // `landsim` parses them without loading DDS.
+#include "host_command.hpp"
 #include "optimize_command.hpp"
 #include "resume_command.hpp"
 #include "security_command.hpp"
@@ -41,6 +42,15 @@ CLI::App* add_security_permissions_command(CLI::App& app, SecurityPermissionsOpt
   cmd->add_option("--subject", o.subject, "the subject of the identity's certificate, RFC 2253 (CN=landsim-plant)");
   cmd->add_option("--not-before", o.not_before, "valid from, UTC (2026-12-16T17:00:00)");
   cmd->add_option("--not-after", o.not_after, "valid until, UTC");
+  return cmd;
+}
+
+CLI::App* add_host_command(CLI::App& app, HostOptions& o) {
+  auto* cmd = app.add_subcommand("host", "run one host of a deployment: its discovery servers (docs/deployment.md)");
+  cmd->add_option("deployment", o.deployment, "the deployment file (deploy/deployments/)")->required();
+  cmd->add_option("--host", o.host, "the host of the file this machine is")->required();
+  cmd->add_flag("--profile", o.profile, "print the host's DDS profile (for LANDSIM_DDS_PROFILE) and end");
+  cmd->add_option("--logs", o.log_folder, "folder of the discovery servers' logs (default: the current one)");
   return cmd;
 }
 

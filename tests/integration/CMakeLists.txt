@@ -48,3 +48,6 @@ add_dependencies(test_secure landsim-cyclone-consumer landsim-cyclone-autopilot)
 landsim_integration_test(test_campaign_runs test_campaign_runs.cpp TIMEOUT 900)  # two 40-run campaigns a test
 # Issue 13, docs/campaigns.md "On Slurm": a campaign through a one-node Slurm cluster the test starts (slurm-cluster).
 landsim_integration_test(test_campaign_slurm test_campaign_slurm.cpp TIMEOUT 900)
+# Issue 15: deployments over test hosts (network namespaces, tests/integration/test-network).
+landsim_integration_test(test_deployment test_deployment.cpp)
+add_dependencies(test_deployment landsim-dds-ping)

@@ -105,7 +105,7 @@ Deployment load_deployment(const std::string& file, const std::vector<std::strin
                                      std::to_string(d.primary.port) + ")");
   }
   discovery.finish();
-  d.transport = root.choice("transport", {"udp", "tcp"}, "udp") == "tcp" ? HostTransport::kTcp : HostTransport::kUdp;
+  d.transport = root.choice("transport", {"udp"}, "udp");
   d.lease = root.has("lease") ? root.positive("lease", Dimension::kTime) : 10.0;
   root.finish();
   return d;

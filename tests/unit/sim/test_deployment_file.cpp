@@ -28,7 +28,7 @@ TEST(DeploymentFile, TheShippedThreeHostsRead) {
   ASSERT_TRUE(d.backup);
   EXPECT_EQ(d.backup->address, "10.237.0.3");
   EXPECT_EQ(d.backup->id, 1);
-  EXPECT_EQ(d.transport, HostTransport::kUdp);
+  EXPECT_EQ(d.transport, "udp");
   EXPECT_EQ(d.lease, 10.0);
 }
 
@@ -63,7 +63,7 @@ TEST(DeploymentFile, EveryMistakeNamesFileLineAndField) {
                  "discovery.backup.port", "elsewhere than the primary");
   expect_refused("backup: {host: crew_host, port: 11812}", "backup: {host: ship_host}", 19, "discovery.backup.host",
                  "no host 'ship_host'");
-  expect_refused("transport: udp", "transport: pigeon", 20, "transport", "udp");
+  expect_refused("transport: udp", "transport: tcp", 20, "transport", "not one of: udp");
   expect_refused("lease: 10 s", "lease: 10 m", 21, "lease", "");
   expect_refused("lease: 10 s", "leash: 10 s", 21, "leash", "unknown");
 }

@@ -24,15 +24,13 @@ struct DiscoveryServer {
   int id = 0;           // the server's id for `fastdds discovery -i`: 0 the primary, 1 the backup
 };
 
-enum class HostTransport { kUdp, kTcp };
-
 struct Deployment {
   std::string file, description;
   std::vector<DeploymentHost> hosts;  // in the file's order
   std::string orchestrator;           // the host `landsim run --deployment` runs on
   DiscoveryServer primary;
   std::optional<DiscoveryServer> backup;
-  HostTransport transport = HostTransport::kUdp;
+  std::string transport = "udp";      // between hosts (UDPv4; TCP is not built: docs/deployment.md)
   double lease = 10.0;                // s: a participant not heard from for this long is gone
 
   const DeploymentHost* host(const std::string& name) const;  // none for a name not in the file
