@@ -18,4 +18,5 @@ discovery:                          # Fast DDS discovery servers (`fastdds disco
   primary: {host: world_host, port: 11811}
   backup: {host: crew_host, port: 11812}
 transport: udp                      # between hosts; shared memory within one
+domain: 0                           # the DDS domain of the deployment's runs, one run at a time
 lease: 10 s                         # a participant not heard from for this long is gone: a shorter link cut only pauses the run

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -19,10 +20,12 @@
 #include "landsim/dds/readiness.hpp"
 #include "landsim/dds/service.hpp"
 #include "checkpoint.hpp"
+#include "deployment.hpp"
 #include "launch.hpp"
 #include "processes.hpp"
 #include "run_folder.hpp"
 #include "run_topology.hpp"
+#include "usage_error.hpp"
 
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
@@ -55,9 +58,23 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died) {
   using landsim::dds::Role;
   const landsim::dds::Topology topology = services::run_topology(s);
-  const std::vector<Role> elsewhere = started_elsewhere(topology, o.without, o.attach);  // before anything starts
-  const std::string option = o.attach ? "--attach" : "--without " + join(o.without, ",");
-  const int domain = o.domain >= 0 ? o.domain : landsim::dds::reserve_domain();
+  // Over hosts: the services of the other hosts are started elsewhere, each service of the run placed on one.
+  std::optional<sim::Deployment> deployment;
+  std::vector<std::string> without = o.without;
+  if (!o.deployment.empty()) {
+    deployment = load_deployment(o.deployment);
+    for (Role r : topology.services()) {
+      const sim::DeploymentHost* h = deployment->host_of(landsim::dds::role_name(r));
+      if (!h)
+        throw UsageError(o.deployment + ": no host runs the " + landsim::dds::role_name(r) + " this scenario's run has");
+      if (h->name != deployment->orchestrator) without.push_back(landsim::dds::role_name(r));
+    }
+  }
+  const std::vector<Role> elsewhere = started_elsewhere(topology, without, o.attach);  // before anything starts
+  const std::string option = o.attach ? "--attach"
+                             : deployment ? "--deployment " + o.deployment
+                                          : "--without " + join(o.without, ",");
+  const int domain = o.domain >= 0 ? o.domain : deployment ? deployment->domain : landsim::dds::reserve_domain();
   const std::string scenario = fs::absolute(s.file).string();
   const std::string run_id = new_run_id(o.out);
   const std::string secure = o.secure.empty() ? "" : fs::absolute(o.secure).lexically_normal().string();
@@ -68,11 +85,21 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   checkpoints.add_arguments(services);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
-  write_manifest(o.out, s, "distributed",
-                 {"domain " + std::to_string(domain), "run " + run_id, "services " + names(services, false, " "),
-                  "started elsewhere " + elsewhere_line});
+  std::vector<std::string> manifest{"domain " + std::to_string(domain), "run " + run_id,
+                                    "services " + names(services, false, " "), "started elsewhere " + elsewhere_line};
+  if (deployment)
+    manifest.push_back("deployment " + fs::absolute(o.deployment).string() + " (orchestrator on " +
+                       deployment->orchestrator + ")");
+  write_manifest(o.out, s, "distributed", manifest);
 
   landsim::dds::install_signal_handlers();
+  // Over hosts: this host's profile for the orchestrator and its children, and the discovery servers placed here.
+  Processes servers;
+  if (deployment) {
+    const sim::DeploymentHost& here = deployment_host(*deployment, deployment->orchestrator);
+    use_host_profile(*deployment, here, o.out);
+    start_discovery_servers(*deployment, here, servers, o.out);
+  }
   landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id),
                               {secure, "orchestrator"});
   // The progress every millisecond, not at every state: well inside the half window of slack a grant leaves.

@@ -27,6 +27,9 @@ struct DistributedOptions {
   long resume_from = 0;
   sim::RunResult* result = nullptr;  // the vehicles' results, when given (a campaign's run: campaign_run.cpp)
   std::string secure;       // DDS Security with the certificates of this folder (docs/security.md); empty: none
+  // A run spread over hosts (docs/deployment.md): this is the file's orchestrator host, whose services and discovery
+  // servers the orchestrator starts; the others' are started by `landsim host … --scenario` on theirs. Empty: one host.
+  std::string deployment;
 };
 
 // Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws

@@ -2,84 +2,73 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
-#include "landsim/dds/host_profile.hpp"
 #include "landsim/dds/participant.hpp"
-#include "landsim/dds/topology.hpp"
-#include "landsim/sim/deployment_file.hpp"
-#include "processes.hpp"
-#include "usage_error.hpp"
+#include "landsim/sim/scenario.hpp"
+#include "deployment.hpp"
+#include "launch.hpp"
+#include "run_topology.hpp"
 
 namespace landsim::orchestrator {
-namespace {
-
-std::vector<std::string> service_names() {
-  std::vector<std::string> out;
-  for (auto r : {dds::Role::plant, dds::Role::atmosphere, dds::Role::ship, dds::Role::autopilot, dds::Role::pilot,
-                 dds::Role::recorder, dds::Role::trajopt})
-    out.push_back(dds::role_name(r));
-  return out;
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read the DDS profile '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The host's network in the deployment: its address, the servers (primary first), the lease.
-dds::HostNetwork host_network(const sim::Deployment& d, const sim::DeploymentHost& h) {
-  dds::HostNetwork n{h.address, {{d.primary.address, d.primary.port, d.primary.id}}, d.lease};
-  if (d.backup) n.servers.push_back({d.backup->address, d.backup->port, d.backup->id});
-  return n;
-}
-
-}  // namespace
+namespace fs = std::filesystem;
 
 int host(const HostOptions& o) {
-  const sim::Deployment d = sim::load_deployment(o.deployment, service_names());
-  const sim::DeploymentHost* me = d.host(o.host);
-  if (!me) {
-    std::string names;
-    for (const auto& h : d.hosts) names += (names.empty() ? "" : ", ") + h.name;
-    throw UsageError("--host " + o.host + ": not a host of " + o.deployment + " (its hosts: " + names + ")");
-  }
-  const std::string profile = dds::host_profile(file_text(dds::profile_file()), host_network(d, *me));
+  const sim::Deployment d = load_deployment(o.deployment);
+  const sim::DeploymentHost& me = deployment_host(d, o.host);
   if (o.profile) {
-    std::cout << profile;
+    std::cout << host_profile_text(d, me);
     return 0;
   }
-  std::vector<sim::DiscoveryServer> servers;
-  for (const auto* s : {&d.primary, d.backup ? &*d.backup : nullptr})
-    if (s && s->host == me->name) servers.push_back(*s);
-  const std::string logs = o.log_folder.empty() ? "." : o.log_folder;
-  std::filesystem::create_directories(logs);
+  // The run's services placed here, checked before anything starts.
+  std::vector<Launch> services;
+  std::string out;
+  if (!o.scenario.empty()) {
+    const sim::Scenario s = sim::load_scenario(o.scenario);
+    out = fs::absolute(o.out.empty() ? "runs/" + fs::path(o.scenario).stem().string() : o.out).string();
+    const int domain = o.domain >= 0 ? o.domain : d.domain;
+    // No run id: each joins the run of the domain's orchestrator (roster.hpp).
+    for (const Launch& l : launches(services::run_topology(s), {}, domain, fs::absolute(o.scenario).string(), out, "", ""))
+      if (std::find(me.services.begin(), me.services.end(), l.name()) != me.services.end()) services.push_back(l);
+  }
+  const std::string logs = !o.log_folder.empty() ? o.log_folder : services.empty() ? "." : out + "/" + me.name;
+  use_host_profile(d, me, logs);
   dds::install_signal_handlers();
   Processes children;
-  for (const auto& s : servers) {
-    const std::string name = "discovery-" + std::to_string(s.id);
-    children.spawn(name, "/usr/bin/fastdds",
-                   {"discovery", "-i", std::to_string(s.id), "-l", s.address, "-p", std::to_string(s.port)},
-                   logs + "/" + name + ".log");
-    std::cout << "landsim host " << me->name << ": " << (s.id == 0 ? "primary" : "backup") << " discovery server on "
-              << s.address << ":" << s.port << " (" << logs << "/" << name << ".log)" << std::endl;
+  const int servers = start_discovery_servers(d, me, children, logs);
+  std::vector<pid_t> service_pids;
+  for (const Launch& l : services) {
+    children.spawn(l.name(), l.program, l.args, logs + "/" + l.name() + ".log");
+    service_pids.push_back(children.children().back().pid);
+    std::cout << "landsim: host " << me.name << ": " << l.command_line() << std::endl;
   }
-  std::cout << "landsim host " << me->name << ": " << (servers.empty() ? "no discovery server here; " : "")
-            << "up until stopped (SIGTERM)" << std::endl;
-  while (!dds::stop_requested()) {
+  if (!servers && services.empty()) {
+    std::cout << "landsim: host " << me.name << ": nothing to run here (no discovery server, no --scenario)" << std::endl;
+    return 0;
+  }
+  std::cout << "landsim: host " << me.name << ": up" << (services.empty() ? " until stopped (SIGTERM)" : "")
+            << std::endl;
+  std::size_t ended = 0;
+  std::string failed;
+  while (!dds::stop_requested() && (services.empty() || ended < services.size())) {
     if (auto gone = children.reap()) {
-      // A dead server is not restarted: the clients go on with the other one (docs/deployment.md "Discovery").
-      std::cerr << "landsim host " << me->name << ": " << gone->name << " " << Processes::describe(*gone) << std::endl;
+      const bool service = std::find(service_pids.begin(), service_pids.end(), gone->pid) != service_pids.end();
+      const bool well = WIFEXITED(gone->status) && WEXITSTATUS(gone->status) == 0;
+      if (service) ++ended;
+      // A dead discovery server is not restarted: the clients go on with the other one (docs/deployment.md).
+      if (!service || !well)
+        std::cerr << "landsim: host " << me.name << ": " << gone->name << " " << Processes::describe(*gone) << std::endl;
+      if (service && !well) failed += (failed.empty() ? "" : ", ") + gone->name;
+      continue;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   children.stop_all(5.0);
+  if (!failed.empty()) {
+    std::cerr << "landsim: host " << me.name << ": did not end well: " << failed << " (logs in " << logs << ")\n";
+    return 1;
+  }
   return 0;
 }
 

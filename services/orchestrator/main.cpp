@@ -161,6 +161,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--connect-timeout", dist.connect_timeout, "s to wait for the services started elsewhere")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
+  run_cmd->add_option("--deployment", dist.deployment,
+                      "a run over hosts: this is the file's orchestrator host; the others run `landsim host` "
+                      "(docs/deployment.md)")
+      ->check(CLI::ExistingFile);
   run_cmd->add_flag("--quiet", dist.quiet, "no progress lines");
   run_cmd->add_option("--checkpoint-every", dist.checkpoint_every,
                       "write every service's state each T s of simulated time (landsim resume)")
@@ -189,6 +193,10 @@ int main(int argc, char** argv) {
   }
   if (in_process && dist.checkpoint_every > 0) {
     std::cerr << "landsim: --checkpoint-every is for distributed runs (an in-process run is one process: run it again)\n";
+    return 2;
+  }
+  if (!dist.deployment.empty() && (dist.attach || !dist.without.empty() || in_process)) {
+    std::cerr << "landsim: --deployment places every service: not with --attach, --without or --in-process\n";
     return 2;
   }
   if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process)) {

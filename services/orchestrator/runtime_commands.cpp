@@ -46,11 +46,16 @@ CLI::App* add_security_permissions_command(CLI::App& app, SecurityPermissionsOpt
 }
 
 CLI::App* add_host_command(CLI::App& app, HostOptions& o) {
-  auto* cmd = app.add_subcommand("host", "run one host of a deployment: its discovery servers (docs/deployment.md)");
+  auto* cmd = app.add_subcommand(
+      "host", "run one host of a deployment: its discovery servers, its services of a run (docs/deployment.md)");
   cmd->add_option("deployment", o.deployment, "the deployment file (deploy/deployments/)")->required();
   cmd->add_option("--host", o.host, "the host of the file this machine is")->required();
   cmd->add_flag("--profile", o.profile, "print the host's DDS profile (for LANDSIM_DDS_PROFILE) and end");
-  cmd->add_option("--logs", o.log_folder, "folder of the discovery servers' logs (default: the current one)");
+  cmd->add_option("--scenario", o.scenario, "start this host's services of the scenario's run (and end with them)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o.out, "the run folder of a recorder on this host (default: runs/<scenario's name>)");
+  cmd->add_option("--domain", o.domain, "DDS domain id (default: the deployment file's)")->check(CLI::Range(0, 232));
+  cmd->add_option("--logs", o.log_folder, "folder of the logs (default: OUT/<host> with --scenario, else the current one)");
   return cmd;
 }
 

@@ -57,11 +57,17 @@ std::string ping(const TestNetwork& net, const std::string& crew, int count, con
   return p.output();
 }
 
+// Why test hosts cannot be made here, if they cannot (empty: they can).
+std::string no_test_hosts() {
+  if (geteuid() != 0) return "needs root for network namespaces";
+  if (system("/usr/sbin/ip netns add landsim-probe-$$ 2> /dev/null && /usr/sbin/ip netns del landsim-probe-$$") != 0)
+    return "the kernel refused a network namespace (ip netns add)";
+  if (system("command -v fastdds > /dev/null") != 0) return "needs fastdds (fastdds-tools, deploy/install-deps)";
+  return "";
+}
+
 TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePrimaryIsGone) {
-  if (geteuid() != 0 || system("/usr/sbin/ip netns add landsim-probe-ns 2> /dev/null && "
-                               "/usr/sbin/ip netns del landsim-probe-ns") != 0)
-    GTEST_SKIP() << "needs root and network namespaces (ip netns): the kernel refused them";
-  if (system("command -v fastdds > /dev/null") != 0) GTEST_SKIP() << "needs fastdds (fastdds-tools, deploy/install-deps)";
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
   const std::string dir = temp_dir();
   // The root namespace must see none of the test hosts' traffic: a capture on every interface during the test.
   Process capture = start({"/usr/bin/env", "tcpdump", "-i", "any", "-nn", "-U", "-w", dir + "/root.pcap",
@@ -99,6 +105,46 @@ TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePri
   std::string seen;
   run({"/usr/bin/env", "tcpdump", "-nn", "-r", dir + "/root.pcap"}, &seen, dir);
   EXPECT_EQ(count(seen, " IP "), 0u) << "the root namespace saw the test hosts' traffic:\n" << seen;
+}
+
+TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
+  // three_hosts.yaml: the plants on plant_host, the atmosphere and the ship on world_host (with the primary discovery
+  // server), the autopilot, the recorder and the orchestrator on crew_host (with the backup). Each other host's
+  // services are started by its `landsim host … --scenario`, as an ssh line would on a machine.
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 15);
+  TestNetwork net(dir);
+  ASSERT_TRUE(net.up);
+  const std::string out = dir + "/three-hosts";
+  Process plant = start(net.on(1, "", {bin("landsim"), "host", kDeployment, "--host", "plant_host", "--scenario", file,
+                                       "--out", out}),
+                        dir + "/host-plant.txt");
+  Process world = start(net.on(2, "", {bin("landsim"), "host", kDeployment, "--host", "world_host", "--scenario", file,
+                                       "--out", out}),
+                        dir + "/host-world.txt");
+  std::string text;
+  const auto begin = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out, "--quiet"}),
+                &text, dir),
+            0)
+      << text;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  // Each host's `landsim host` ends with its services, when the run has ended.
+  EXPECT_EQ(plant.wait_for(20), 0) << plant.output();
+  EXPECT_EQ(world.wait_for(20), 0) << world.output();
+  ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &text, dir), 0) << text;
+  for (int v = 1; v <= 4; ++v) {
+    const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
+    EXPECT_GT(lines(dir + "/in-process" + name).size(), 1500u);
+    EXPECT_TRUE(read_file(out + name) == read_file(dir + "/in-process" + name))
+        << "vehicle " << v << ": the three hosts' history differs from the in-process one";
+  }
+  // The other hosts' logs, each in its own folder of the run folder (the test hosts share this file system).
+  EXPECT_TRUE(std::filesystem::exists(out + "/plant_host/plant.log"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/world_host/atmosphere.log"));
+  EXPECT_NE(read_file(out + "/manifest.txt").find("deployment " + kDeployment), std::string::npos);
+  std::cout << "  15 s of the shared world over three hosts in " << wall << " s (start-up included)\n";
 }
 
 }  // namespace

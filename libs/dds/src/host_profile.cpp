@@ -67,11 +67,14 @@ std::string host_profile(const std::string& base, const HostNetwork& host) {
       "        <defaultUnicastLocatorList>" + locator(host.address) + "</defaultUnicastLocatorList>\n"
       "      </rtps>\n"
       "    </participant>";
-  // From the loopback transport's id to its end: the descriptor's opening line stays.
+  // From the loopback transport's id to its end: the descriptor's opening line stays. The host's address, and its
+  // loopback: Fast DDS sends to a participant of its own host through 127.0.0.1 (a discovery server answers a
+  // client beside it there), which a socket on the host's address alone never hears.
   const std::string udp =
       "        <transport_id>landsim_udp_host</transport_id>\n"
       "        <type>UDPv4</type>\n"
-      "        <interfaceWhiteList><address>" + host.address + "</address></interfaceWhiteList>\n"
+      "        <interfaceWhiteList><address>" + host.address + "</address><address>127.0.0.1</address>"
+      "</interfaceWhiteList>\n"
       "      </transport_descriptor>";
   std::string out = replaced_block(base, "<transport_id>landsim_udp_loopback</transport_id>", "</transport_descriptor>", udp);
   out = replaced_block(out, "<participant profile_name=\"landsim\"", "</participant>", participant);

@@ -107,6 +107,9 @@ Deployment load_deployment(const std::string& file, const std::vector<std::strin
   discovery.finish();
   d.transport = root.choice("transport", {"udp"}, "udp");
   d.lease = root.has("lease") ? root.positive("lease", Dimension::kTime) : 10.0;
+  const double domain = root.quantity_or("domain", Dimension::kNone, 0);
+  if (domain != std::floor(domain) || domain < 0 || domain > 232) throw root.error("domain", "give a DDS domain id, 0 to 232");
+  d.domain = static_cast<int>(domain);
   root.finish();
   return d;
 }

@@ -30,6 +30,7 @@ TEST(DeploymentFile, TheShippedThreeHostsRead) {
   EXPECT_EQ(d.backup->id, 1);
   EXPECT_EQ(d.transport, "udp");
   EXPECT_EQ(d.lease, 10.0);
+  EXPECT_EQ(d.domain, 0);
 }
 
 // The shipped file with one edit: refused at `line`, naming `field`, saying `words`.
@@ -64,8 +65,9 @@ TEST(DeploymentFile, EveryMistakeNamesFileLineAndField) {
   expect_refused("backup: {host: crew_host, port: 11812}", "backup: {host: ship_host}", 19, "discovery.backup.host",
                  "no host 'ship_host'");
   expect_refused("transport: udp", "transport: tcp", 20, "transport", "not one of: udp");
-  expect_refused("lease: 10 s", "lease: 10 m", 21, "lease", "");
-  expect_refused("lease: 10 s", "leash: 10 s", 21, "leash", "unknown");
+  expect_refused("domain: 0", "domain: 233", 21, "domain", "0 to 232");
+  expect_refused("lease: 10 s", "lease: 10 m", 22, "lease", "");
+  expect_refused("lease: 10 s", "leash: 10 s", 22, "leash", "unknown");
 }
 
 }  // namespace

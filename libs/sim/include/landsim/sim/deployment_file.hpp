@@ -32,6 +32,7 @@ struct Deployment {
   std::optional<DiscoveryServer> backup;
   std::string transport = "udp";      // between hosts (UDPv4; TCP is not built: docs/deployment.md)
   double lease = 10.0;                // s: a participant not heard from for this long is gone
+  int domain = 0;                     // the DDS domain of the deployment's runs (one run at a time)
 
   const DeploymentHost* host(const std::string& name) const;  // none for a name not in the file
   const DeploymentHost* host_of(const std::string& service) const;  // the host that runs a service; none if none
