@@ -52,8 +52,9 @@ int start_discovery_servers(const sim::Deployment& d, const sim::DeploymentHost&
     if (!s || s->host != h.name) continue;
     const std::string name = "discovery-" + std::to_string(s->id);
     std::filesystem::create_directories(log_folder);
-    children.spawn(name, "/usr/bin/fastdds",
-                   {"discovery", "-i", std::to_string(s->id), "-l", s->address, "-p", std::to_string(s->port)},
+    // The server itself: `fastdds discovery` is a Python front-end whose child outlives a SIGTERM to it.
+    children.spawn(name, "/usr/bin/fast-discovery-server",
+                   {"-i", std::to_string(s->id), "-l", s->address, "-p", std::to_string(s->port)},
                    log_folder + "/" + name + ".log");
     std::cout << "landsim: host " << h.name << ": " << (s->id == 0 ? "primary" : "backup") << " discovery server on "
               << s->address << ":" << s->port << " (" << log_folder << "/" << name << ".log)" << std::endl;

@@ -122,8 +122,23 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
       if (n.kind == landsim::dds::Notice::Kind::duplicate && n.who.role == Role::orchestrator && p.roster().i_am_duplicate()) {
         if (gone.empty()) gone = "domain " + std::to_string(domain) + " has a run already (its orchestrator " +
                                  n.owner.describe() + ", run " + n.owner.run + "); choose another --domain";
+      } else if (n.kind == landsim::dds::Notice::Kind::unreachable) {
+        if (gone.empty())
+          gone = "the orchestrator's host" + (deployment ? " " + deployment->orchestrator : std::string()) + ": " + n.text();
       } else if (n.kind == landsim::dds::Notice::Kind::gone) {
-        if (gone.empty()) gone = "service " + n.text(), service_died = true;  // --restart-failed restarts it
+        if (gone.empty()) {
+          gone = "service " + n.text(), service_died = true;  // --restart-failed restarts it
+          // Over hosts, the host too: a lease that ran out there is most often the host's link.
+          const sim::DeploymentHost* h =
+              deployment && n.who.role ? deployment->host_of(landsim::dds::role_name(*n.who.role)) : nullptr;
+          if (h && h->name != deployment->orchestrator) {
+            std::ostringstream where;
+            where << "; it runs on host " << h->name << " (" << h->address << ")";
+            if (n.how == landsim::dds::Departure::lease_expired)
+              where << ", unreachable for the deployment's lease of " << deployment->lease << " s";
+            gone += where.str();
+          }
+        }
         if (n.how == landsim::dds::Departure::lease_expired && !culprit) culprit = n.who.pid;
       } else {
         std::cerr << "landsim: " << n.text() << std::endl;

@@ -90,7 +90,8 @@ TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePri
   // pong through the backup alone.
   kill(primary.pid, SIGTERM);
   EXPECT_EQ(primary.wait_for(10), 0) << primary.output();
-  EXPECT_EQ(find_process({"fastdds", "discovery", "-i 0"}), -1) << "the primary discovery server outlived its host";
+  EXPECT_EQ(find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"}), -1)
+      << "the primary discovery server outlived its host";
   const std::string second = ping(net, crew, 300, "backup-only");
   EXPECT_NE(second.find("dds_round_trip_us p50"), std::string::npos) << second;
   std::cout << "  through both servers: " << first << "  through the backup: " << second;
@@ -107,22 +108,58 @@ TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePri
   EXPECT_EQ(count(seen, " IP "), 0u) << "the root namespace saw the test hosts' traffic:\n" << seen;
 }
 
+// `landsim host … --scenario file --out out` on plant_host and world_host: what an ssh line would start there.
+std::vector<Process> start_other_hosts(const TestNetwork& net, const std::string& file, const std::string& out) {
+  std::vector<Process> hosts;
+  int i = 1;
+  for (const char* host : {"plant_host", "world_host"}) {
+    hosts.push_back(start(net.on(i, "", {bin("landsim"), "host", kDeployment, "--host", host, "--scenario", file,
+                                         "--out", out}),
+                          net.dir + "/host-" + host + ".txt"));
+    ++i;
+  }
+  return hosts;
+}
+
+// The processes still running on the test hosts (their command lines).
+std::vector<std::string> left_running(const TestNetwork& net) {
+  std::vector<std::string> out;
+  for (int i = 1; i <= 3; ++i) {
+    std::string pids;
+    run({"/usr/sbin/ip", "netns", "pids", net.name + "-" + std::to_string(i)}, &pids, net.dir);
+    std::istringstream in(pids);
+    for (std::string pid; in >> pid;) {
+      std::string cmd = read_file("/proc/" + pid + "/cmdline");
+      for (auto& c : cmd)
+        if (c == '\0') c = ' ';
+      out.push_back("host " + std::to_string(i) + ": " + cmd);
+    }
+  }
+  return out;
+}
+
+// Every vehicle's history of the run in `out` equals the in-process run of `file`, byte for byte.
+void expect_in_process_histories(const std::string& dir, const std::string& file, const std::string& out) {
+  std::string text;
+  ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &text, dir), 0) << text;
+  for (int v = 1; v <= 4; ++v) {
+    const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
+    EXPECT_GT(lines(dir + "/in-process" + name).size(), 1500u);
+    EXPECT_TRUE(read_file(out + name) == read_file(dir + "/in-process" + name))
+        << "vehicle " << v << ": the run over hosts differs from the in-process one";
+  }
+}
+
 TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
   // three_hosts.yaml: the plants on plant_host, the atmosphere and the ship on world_host (with the primary discovery
-  // server), the autopilot, the recorder and the orchestrator on crew_host (with the backup). Each other host's
-  // services are started by its `landsim host … --scenario`, as an ssh line would on a machine.
+  // server), the autopilot, the recorder and the orchestrator on crew_host (with the backup).
   if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
   const std::string dir = temp_dir();
   const std::string file = scenario_copy(dir, "shared_world.yaml", 15);
   TestNetwork net(dir);
   ASSERT_TRUE(net.up);
   const std::string out = dir + "/three-hosts";
-  Process plant = start(net.on(1, "", {bin("landsim"), "host", kDeployment, "--host", "plant_host", "--scenario", file,
-                                       "--out", out}),
-                        dir + "/host-plant.txt");
-  Process world = start(net.on(2, "", {bin("landsim"), "host", kDeployment, "--host", "world_host", "--scenario", file,
-                                       "--out", out}),
-                        dir + "/host-world.txt");
+  std::vector<Process> hosts = start_other_hosts(net, file, out);
   std::string text;
   const auto begin = std::chrono::steady_clock::now();
   ASSERT_EQ(run(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out, "--quiet"}),
@@ -131,20 +168,69 @@ TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
       << text;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   // Each host's `landsim host` ends with its services, when the run has ended.
-  EXPECT_EQ(plant.wait_for(20), 0) << plant.output();
-  EXPECT_EQ(world.wait_for(20), 0) << world.output();
-  ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &text, dir), 0) << text;
-  for (int v = 1; v <= 4; ++v) {
-    const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
-    EXPECT_GT(lines(dir + "/in-process" + name).size(), 1500u);
-    EXPECT_TRUE(read_file(out + name) == read_file(dir + "/in-process" + name))
-        << "vehicle " << v << ": the three hosts' history differs from the in-process one";
-  }
+  for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
+  expect_in_process_histories(dir, file, out);
   // The other hosts' logs, each in its own folder of the run folder (the test hosts share this file system).
   EXPECT_TRUE(std::filesystem::exists(out + "/plant_host/plant.log"));
   EXPECT_TRUE(std::filesystem::exists(out + "/world_host/atmosphere.log"));
   EXPECT_NE(read_file(out + "/manifest.txt").find("deployment " + kDeployment), std::string::npos);
   std::cout << "  15 s of the shared world over three hosts in " << wall << " s (start-up included)\n";
+}
+
+TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
+  // The run paced at 2× real time (20 s flown in about 10 s), plant_host's link cut for 3 s from 4 s on (inside the
+  // deployment's 10 s lease: the reliable topics resend what was lost), then the primary discovery server killed.
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 20);
+  TestNetwork net(dir);
+  ASSERT_TRUE(net.up);
+  const std::string out = dir + "/three-hosts";
+  std::vector<Process> hosts = start_other_hosts(net, file, out);
+  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
+                                              "--realtime", "2", "--quiet"}),
+                               dir + "/orchestrator.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  std::string text;
+  ASSERT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, dir), 0) << text;
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  ASSERT_EQ(run({kNetwork, "mend", net.name, "1"}, &text, dir), 0) << text;
+  const pid_t primary = find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"});
+  ASSERT_GT(primary, 0) << "no primary discovery server running";
+  kill(primary, SIGKILL);
+  EXPECT_EQ(orchestrator.wait_for(60), 0) << orchestrator.output();
+  for (Process& h : hosts) h.wait_for(20);
+  EXPECT_NE(read_file(out + "/world_host/discovery-0.log").size(), 0u);
+  expect_in_process_histories(dir, file, out);
+}
+
+TEST(Deployment, ALinkCutLongerThanTheLeaseStopsTheRunNamingTheHostAndLeavesNothingRunning) {
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 30);
+  TestNetwork net(dir);
+  ASSERT_TRUE(net.up);
+  const std::string out = dir + "/three-hosts";
+  std::vector<Process> hosts = start_other_hosts(net, file, out);
+  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
+                                              "--realtime", "2", "--quiet"}),
+                               dir + "/orchestrator.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  std::string text;
+  ASSERT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, dir), 0) << text;
+  const auto cut = std::chrono::steady_clock::now();
+  const int code = orchestrator.wait_for(60);
+  const double after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
+  EXPECT_NE(code, 0) << orchestrator.output();
+  EXPECT_NE(code, -1) << "the run did not stop within 60 s of the cut";
+  EXPECT_NE(orchestrator.output().find("plant_host (10.237.0.1)"), std::string::npos) << orchestrator.output();
+  // The cut-off plant leaves once it has lost every discovery server; then its host's `landsim host` ends (1: its
+  // plant did not end well), and so does the world's.
+  EXPECT_EQ(hosts[0].wait_for(60), 1) << hosts[0].output();
+  EXPECT_EQ(hosts[1].wait_for(30), 0) << hosts[1].output();
+  const std::vector<std::string> left = left_running(net);
+  EXPECT_TRUE(left.empty()) << "still running: " << left.front();
+  std::cout << "  the run stopped " << after << " s after the cut (lease 10 s)\n";
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "landsim/dds/roster.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "landsim/dds/topics.hpp"
 
 namespace landsim::dds {
@@ -30,6 +33,8 @@ std::string Notice::text() const {
       return who.describe() + (how == Departure::left ? " left the run"
                                                       : " stopped answering: its DDS lease ran out (stopped, hung, "
                                                         "crashed or unreachable)");
+    case Kind::unreachable:
+      return "every discovery server of the deployment stopped answering (this host cut off, or the servers gone)";
     case Kind::refused_writer:
       return "refused what " + who.describe() + " wrote on " + topic +
              (who.role ? " (not the owner of a role that writes it)" : " (no landsim role)");
@@ -38,6 +43,12 @@ std::string Notice::text() const {
 }
 
 Roster::Roster(Member me) : me_(std::move(me)) {}
+
+bool is_discovery_server(const ParticipantId& id) {
+  // Fast DDS's well-known server prefix, 44.53.ID.5f.45.50.52.4f.53.49.4d.41 (host_profile.hpp).
+  static constexpr std::uint8_t kTail[] = {0x5f, 0x45, 0x50, 0x52, 0x4f, 0x53, 0x49, 0x4d, 0x41};
+  return id[0] == 0x44 && id[1] == 0x53 && std::equal(std::begin(kTail), std::end(kTail), id.begin() + 3);
+}
 
 bool Roster::of_run(const Entry& e) const { return e.member && e.member->role && same_run(*e.member, me_); }
 
@@ -53,6 +64,11 @@ void Roster::departed(const ParticipantId& id, Departure how) {
   const auto it = entries_.find(id);
   if (it == entries_.end() || !it->second.alive) return;
   it->second.alive = false;
+  if (is_discovery_server(id) && how == Departure::lease_expired) {
+    bool any = false;
+    for (const auto& [other, e] : entries_) any = any || (e.alive && is_discovery_server(other));
+    if (!any) notices_.push_back({Notice::Kind::unreachable, {}, {}, {}, how});
+  }
   if (of_run(it->second) && !it->second.duplicate)
     notices_.push_back({Notice::Kind::gone, *it->second.member, {}, {}, how});
 }

@@ -54,6 +54,8 @@ void Service::on_notice(const Notice& n) {
     leave(6, "another process owns this role in the run: " + n.owner.describe());
   else if (n.kind == Notice::Kind::gone && n.who.role == Role::orchestrator)
     leave(5, "the run's orchestrator is gone: " + n.text());
+  else if (n.kind == Notice::Kind::unreachable)  // nobody of the run can reach us, nor we them
+    leave(5, n.text());
   else
     std::cerr << options_.name << ": " << n.text() << std::endl;
 }

@@ -25,13 +25,17 @@ enum class Departure { left, lease_expired };
 enum class Verdict { unknown, accepted, refused };
 
 struct Notice {
-  enum class Kind { duplicate, gone, refused_writer } kind;
+  // unreachable: every discovery server this process knew is gone (a deployment's host cut off: docs/deployment.md).
+  enum class Kind { duplicate, gone, refused_writer, unreachable } kind;
   Member who;
   Member owner;  // duplicate: the one that owns the role
   std::string topic;  // refused_writer: what it wrote
   Departure how = Departure::left;
   std::string text() const;
 };
+
+// Whether a participant is a discovery server (`fastdds discovery -i ID`'s GUID prefix).
+bool is_discovery_server(const ParticipantId& id);
 
 class Roster {
  public:
