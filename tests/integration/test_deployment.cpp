@@ -177,6 +177,34 @@ TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
   std::cout << "  15 s of the shared world over three hosts in " << wall << " s (start-up included)\n";
 }
 
+TEST(Deployment, TwoPercentLossBetweenHostsChangesNoHistory) {
+  // 20 of every 1000 UDP datagrams between the hosts dropped at random on the bridge (nftables: no netem here); the
+  // reliable topics resend them. Delay is not built (docs/deployment.md "Test hosts").
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  if (system("command -v nft > /dev/null") != 0) GTEST_SKIP() << "needs nft (nftables, deploy/install-deps)";
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 15);
+  TestNetwork net(dir);
+  ASSERT_TRUE(net.up);
+  std::string text;
+  ASSERT_EQ(run({kNetwork, "loss", net.name, "20"}, &text, dir), 0) << text;
+  const std::string out = dir + "/three-hosts";
+  std::vector<Process> hosts = start_other_hosts(net, file, out);
+  ASSERT_EQ(run(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out}), &text, dir), 0)
+      << text;
+  for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
+  std::string dropped;
+  run({kNetwork, "dropped", net.name}, &dropped, dir);
+  EXPECT_GT(std::atol(dropped.c_str()), 0) << "the loss dropped nothing: it proves nothing";
+  expect_in_process_histories(dir, file, out);
+  // The run's own line at its end: "(distributed, …, 1.23 s wall, real-time factor 4.5x)".
+  std::string factor;
+  const std::regex figure("[0-9.]+ s wall, real-time factor [0-9.]+x");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), figure); it != std::sregex_iterator(); ++it)
+    factor = it->str();
+  std::cout << "  2 % loss: " << std::atol(dropped.c_str()) << " datagrams dropped, " << factor << "\n";
+}
+
 TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   // The run paced at 2× real time (20 s flown in about 10 s), plant_host's link cut for 3 s from 4 s on (inside the
   // deployment's 10 s lease: the reliable topics resend what was lost), then the primary discovery server killed.
