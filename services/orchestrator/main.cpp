@@ -199,8 +199,9 @@ int main(int argc, char** argv) {
     std::cerr << "landsim: --deployment places every service: not with --attach, --without or --in-process\n";
     return 2;
   }
-  if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process)) {
-    std::cerr << "landsim: --restart-failed restarts the services it started: not with --attach, --without or --in-process\n";
+  if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process || !dist.deployment.empty())) {
+    std::cerr << "landsim: --restart-failed restarts the services it started: not with --attach, --without, "
+                 "--deployment or --in-process\n";
     return 2;
   }
 
