@@ -205,6 +205,17 @@ TEST(Deployment, TwoPercentLossBetweenHostsChangesNoHistory) {
   std::cout << "  2 % loss: " << std::atol(dropped.c_str()) << " datagrams dropped, " << factor << "\n";
 }
 
+// The orchestrator on crew_host with the run paced at 2× real time, and plant_host's link cut 4 s after it started.
+Process start_paced_run_and_cut(const TestNetwork& net, const std::string& file, const std::string& out) {
+  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
+                                              "--realtime", "2", "--quiet"}),
+                               net.dir + "/orchestrator.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  std::string text;
+  EXPECT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, net.dir), 0) << text;
+  return orchestrator;
+}
+
 TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   // The run paced at 2× real time (20 s flown in about 10 s), plant_host's link cut for 3 s from 4 s on (inside the
   // deployment's 10 s lease: the reliable topics resend what was lost), then the primary discovery server killed.
@@ -215,12 +226,8 @@ TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   ASSERT_TRUE(net.up);
   const std::string out = dir + "/three-hosts";
   std::vector<Process> hosts = start_other_hosts(net, file, out);
-  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
-                                              "--realtime", "2", "--quiet"}),
-                               dir + "/orchestrator.txt");
-  std::this_thread::sleep_for(std::chrono::seconds(4));
+  Process orchestrator = start_paced_run_and_cut(net, file, out);
   std::string text;
-  ASSERT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, dir), 0) << text;
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_EQ(run({kNetwork, "mend", net.name, "1"}, &text, dir), 0) << text;
   const pid_t primary = find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"});
@@ -240,12 +247,8 @@ TEST(Deployment, ALinkCutLongerThanTheLeaseStopsTheRunNamingTheHostAndLeavesNoth
   ASSERT_TRUE(net.up);
   const std::string out = dir + "/three-hosts";
   std::vector<Process> hosts = start_other_hosts(net, file, out);
-  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
-                                              "--realtime", "2", "--quiet"}),
-                               dir + "/orchestrator.txt");
-  std::this_thread::sleep_for(std::chrono::seconds(4));
+  Process orchestrator = start_paced_run_and_cut(net, file, out);
   std::string text;
-  ASSERT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, dir), 0) << text;
   const auto cut = std::chrono::steady_clock::now();
   const int code = orchestrator.wait_for(60);
   const double after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
