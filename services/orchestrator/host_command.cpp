@@ -1,5 +1,8 @@
 #include "host_command.hpp"
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
