@@ -1,5 +1,6 @@
 #include "host_command.hpp"
 
+#include <arpa/inet.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -13,12 +14,19 @@
 #include "deployment.hpp"
 #include "launch.hpp"
 #include "run_topology.hpp"
+#include "usage_error.hpp"
 
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
 
 int host(const HostOptions& o) {
   const sim::Deployment d = load_deployment(o.deployment);
+  if (!o.address.empty()) {  // a machine outside the file: a consumer of the run
+    in_addr a{};
+    if (inet_pton(AF_INET, o.address.c_str(), &a) != 1) throw UsageError("--address " + o.address + ": not an IPv4 address");
+    std::cout << host_profile_text(d, {"outside", o.address, {}, 0});
+    return 0;
+  }
   const sim::DeploymentHost& me = deployment_host(d, o.host);
   if (o.profile) {
     std::cout << host_profile_text(d, me);

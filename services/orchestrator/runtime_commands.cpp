@@ -49,8 +49,16 @@ CLI::App* add_host_command(CLI::App& app, HostOptions& o) {
   auto* cmd = app.add_subcommand(
       "host", "run one host of a deployment: its discovery servers, its services of a run (docs/deployment.md)");
   cmd->add_option("deployment", o.deployment, "the deployment file (deploy/deployments/)")->required();
-  cmd->add_option("--host", o.host, "the host of the file this machine is")->required();
-  cmd->add_flag("--profile", o.profile, "print the host's DDS profile (for LANDSIM_DDS_PROFILE) and end");
+  auto* host = cmd->add_option("--host", o.host, "the host of the file this machine is");
+  auto* profile = cmd->add_flag("--profile", o.profile, "print the host's DDS profile (for LANDSIM_DDS_PROFILE) and end");
+  auto* address =
+      cmd->add_option("--address", o.address, "with --profile: for a machine outside the file at this IPv4 address")
+          ->needs(profile)
+          ->excludes(host);
+  host->excludes(address);
+  cmd->callback([host, address] {
+    if (host->count() == 0 && address->count() == 0) throw CLI::RequiredError("--host");
+  });
   cmd->add_option("--scenario", o.scenario, "start this host's services of the scenario's run (and end with them)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o.out, "the run folder of a recorder on this host (default: runs/<scenario's name>)");

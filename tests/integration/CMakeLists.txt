@@ -51,3 +51,7 @@ landsim_integration_test(test_campaign_slurm test_campaign_slurm.cpp TIMEOUT 900
 # Issue 15: deployments over test hosts (network namespaces, tests/integration/test-network).
 landsim_integration_test(test_deployment test_deployment.cpp)
 add_dependencies(test_deployment landsim-dds-ping)
+add_executable(landsim-topic-probe topic_probe.cpp)  # an external consumer's view of a run over hosts
+target_link_libraries(landsim-topic-probe PRIVATE landsim_idl fastrtps)
+set_target_properties(landsim-topic-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_dependencies(test_deployment landsim-topic-probe)

@@ -19,9 +19,9 @@ struct TestNetwork {
   std::string name = "ld" + std::to_string(getpid() % 1000000);
   std::string dir;
   bool up = false;
-  explicit TestNetwork(const std::string& folder) : dir(folder) {
+  explicit TestNetwork(const std::string& folder, int hosts = 3) : dir(folder) {
     std::string out;
-    up = run({kNetwork, "up", name, "3", "--owner", std::to_string(getpid())}, &out, dir) == 0;
+    up = run({kNetwork, "up", name, std::to_string(hosts), "--owner", std::to_string(getpid())}, &out, dir) == 0;
     EXPECT_TRUE(up) << out;
   }
   ~TestNetwork() {
@@ -214,6 +214,36 @@ Process start_paced_run_and_cut(const TestNetwork& net, const std::string& file,
   std::string text;
   EXPECT_EQ(run({kNetwork, "cut", net.name, "1"}, &text, net.dir), 0) << text;
   return orchestrator;
+}
+
+TEST(Deployment, AConsumerOutsideTheFileSeesTheRunOnlyThroughTheDiscoveryServers) {
+  // A fourth test host, not in three_hosts.yaml: a plain Fast DDS participant there (landsim-topic-probe) with the
+  // profile `landsim host --profile --address` makes for it sees the run's topics; one with Fast DDS's defaults
+  // (multicast discovery on its host's interfaces) sees none of them.
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 12);
+  TestNetwork net(dir, 4);
+  ASSERT_TRUE(net.up);
+  std::string profile;
+  ASSERT_EQ(run({bin("landsim"), "host", kDeployment, "--profile", "--address", "10.237.0.4"}, &profile, dir), 0)
+      << profile;
+  std::ofstream(dir + "/outside.xml") << profile;
+  const std::string out = dir + "/three-hosts";
+  std::vector<Process> hosts = start_other_hosts(net, file, out);
+  Process orchestrator = start(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out,
+                                              "--realtime", "1", "--quiet"}),
+                               dir + "/orchestrator.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  Process pointed = start(net.on(4, dir + "/outside.xml", {bin("landsim-topic-probe"), "0", "4"}), dir + "/pointed.txt");
+  Process not_pointed = start({"/usr/sbin/ip", "netns", "exec", net.name + "-4", bin("landsim-topic-probe"), "0", "4"},
+                              dir + "/not-pointed.txt");
+  EXPECT_EQ(pointed.wait_for(20), 0) << pointed.output();
+  EXPECT_EQ(not_pointed.wait_for(20), 0) << not_pointed.output();
+  EXPECT_NE(pointed.output().find("topic landsim/vehicle_state"), std::string::npos) << pointed.output();
+  EXPECT_EQ(not_pointed.output().find("landsim/"), std::string::npos) << not_pointed.output();
+  EXPECT_EQ(orchestrator.wait_for(60), 0) << orchestrator.output();
+  for (Process& h : hosts) h.wait_for(20);
 }
 
 TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
