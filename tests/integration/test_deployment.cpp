@@ -3,6 +3,8 @@
 // deployment file, and find each other through the deployment's discovery servers, which `landsim host` starts.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "harness.hpp"
 #include "landsim/sim/deployment_file.hpp"
 
@@ -246,50 +248,53 @@ TEST(Deployment, AConsumerOutsideTheFileSeesTheRunOnlyThroughTheDiscoveryServers
   for (Process& h : hosts) h.wait_for(20);
 }
 
+// A run of `seconds` of the shared world over the three hosts, paced at 2× real time, plant_host's link cut 4 s in.
+struct CutRun {
+  std::string dir, file, out;
+  TestNetwork net;
+  std::vector<Process> hosts;
+  std::optional<Process> orchestrator;
+  explicit CutRun(double seconds)
+      : dir(temp_dir()), file(scenario_copy(dir, "shared_world.yaml", seconds)), out(dir + "/three-hosts"), net(dir) {
+    if (!net.up) return;
+    hosts = start_other_hosts(net, file, out);
+    orchestrator.emplace(start_paced_run_and_cut(net, file, out));
+  }
+};
+
 TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   // The run paced at 2× real time (20 s flown in about 10 s), plant_host's link cut for 3 s from 4 s on (inside the
   // deployment's 10 s lease: the reliable topics resend what was lost), then the primary discovery server killed.
   if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
-  const std::string dir = temp_dir();
-  const std::string file = scenario_copy(dir, "shared_world.yaml", 20);
-  TestNetwork net(dir);
-  ASSERT_TRUE(net.up);
-  const std::string out = dir + "/three-hosts";
-  std::vector<Process> hosts = start_other_hosts(net, file, out);
-  Process orchestrator = start_paced_run_and_cut(net, file, out);
+  CutRun r(20);
+  ASSERT_TRUE(r.net.up);
   std::string text;
   std::this_thread::sleep_for(std::chrono::seconds(3));
-  ASSERT_EQ(run({kNetwork, "mend", net.name, "1"}, &text, dir), 0) << text;
+  ASSERT_EQ(run({kNetwork, "mend", r.net.name, "1"}, &text, r.dir), 0) << text;
   const pid_t primary = find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"});
   ASSERT_GT(primary, 0) << "no primary discovery server running";
   kill(primary, SIGKILL);
-  EXPECT_EQ(orchestrator.wait_for(60), 0) << orchestrator.output();
-  for (Process& h : hosts) h.wait_for(20);
-  EXPECT_NE(read_file(out + "/world_host/discovery-0.log").size(), 0u);
-  expect_in_process_histories(dir, file, out);
+  EXPECT_EQ(r.orchestrator->wait_for(60), 0) << r.orchestrator->output();
+  for (Process& h : r.hosts) h.wait_for(20);
+  EXPECT_NE(read_file(r.out + "/world_host/discovery-0.log").size(), 0u);
+  expect_in_process_histories(r.dir, r.file, r.out);
 }
 
 TEST(Deployment, ALinkCutLongerThanTheLeaseStopsTheRunNamingTheHostAndLeavesNothingRunning) {
   if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
-  const std::string dir = temp_dir();
-  const std::string file = scenario_copy(dir, "shared_world.yaml", 30);
-  TestNetwork net(dir);
-  ASSERT_TRUE(net.up);
-  const std::string out = dir + "/three-hosts";
-  std::vector<Process> hosts = start_other_hosts(net, file, out);
-  Process orchestrator = start_paced_run_and_cut(net, file, out);
-  std::string text;
+  CutRun r(30);
+  ASSERT_TRUE(r.net.up);
   const auto cut = std::chrono::steady_clock::now();
-  const int code = orchestrator.wait_for(60);
+  const int code = r.orchestrator->wait_for(60);
   const double after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
-  EXPECT_NE(code, 0) << orchestrator.output();
+  EXPECT_NE(code, 0) << r.orchestrator->output();
   EXPECT_NE(code, -1) << "the run did not stop within 60 s of the cut";
-  EXPECT_NE(orchestrator.output().find("plant_host (10.237.0.1)"), std::string::npos) << orchestrator.output();
+  EXPECT_NE(r.orchestrator->output().find("plant_host (10.237.0.1)"), std::string::npos) << r.orchestrator->output();
   // The cut-off plant leaves once it has lost every discovery server; then its host's `landsim host` ends (1: its
   // plant did not end well), and so does the world's.
-  EXPECT_EQ(hosts[0].wait_for(60), 1) << hosts[0].output();
-  EXPECT_EQ(hosts[1].wait_for(30), 0) << hosts[1].output();
-  const std::vector<std::string> left = left_running(net);
+  EXPECT_EQ(r.hosts[0].wait_for(60), 1) << r.hosts[0].output();
+  EXPECT_EQ(r.hosts[1].wait_for(30), 0) << r.hosts[1].output();
+  const std::vector<std::string> left = left_running(r.net);
   EXPECT_TRUE(left.empty()) << "still running: " << left.front();
   std::cout << "  the run stopped " << after << " s after the cut (lease 10 s)\n";
 }
