@@ -53,9 +53,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ping: no pong on domain %d\n", domain);
     return 1;
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the reverse matching settle
+  // 100 warm-up round trips. The pong's writer may match this reader later than this writer matched the pong (over
+  // delayed links, by several round trips): until it has, its replies are lost, and warm-up round trips are resent
+  // for up to 20 s.
+  const auto give_up = Clock::now() + std::chrono::seconds(20);
   std::vector<double> rtt;
-  for (int i = -100; i < count; ++i) {  // 100 warm-up round trips
+  for (int i = -100; i < count; ++i) {
     landsim::msg::VehicleState s;
     s.vehicle(1);
     s.step(i);
@@ -68,7 +71,11 @@ int main(int argc, char** argv) {
           in.pending().clear();
           return got;
         },
-        std::chrono::seconds(5));
+        std::chrono::seconds(i < 0 ? 1 : 5));
+    if (!got && i < 0 && Clock::now() < give_up) {
+      --i;
+      continue;
+    }
     if (!got) {
       std::fprintf(stderr, "ping: round trip %d lost\n", i);
       return 1;

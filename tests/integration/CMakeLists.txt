@@ -55,3 +55,10 @@ add_executable(landsim-topic-probe topic_probe.cpp)  # an external consumer's vi
 target_link_libraries(landsim-topic-probe PRIVATE landsim_idl fastrtps)
 set_target_properties(landsim-topic-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_dependencies(test_deployment landsim-topic-probe)
+# The delay between test hosts (test-network delay): datagrams held on an NFQUEUE of the bridge's namespace.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETFILTER_QUEUE REQUIRED IMPORTED_TARGET libnetfilter_queue)
+add_executable(landsim-link-delay link_delay.cpp)
+target_link_libraries(landsim-link-delay PRIVATE PkgConfig::NETFILTER_QUEUE)
+set_target_properties(landsim-link-delay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_dependencies(test_deployment landsim-link-delay)

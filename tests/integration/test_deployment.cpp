@@ -140,13 +140,15 @@ std::vector<std::string> left_running(const TestNetwork& net) {
   return out;
 }
 
-// Every vehicle's history of the run in `out` equals the in-process run of `file`, byte for byte.
-void expect_in_process_histories(const std::string& dir, const std::string& file, const std::string& out) {
+// Every vehicle's history of the run in `out` equals the in-process run of `file` (`seconds` long at 100 Hz), byte for
+// byte.
+void expect_in_process_histories(const std::string& dir, const std::string& file, const std::string& out,
+                                 double seconds) {
   std::string text;
   ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &text, dir), 0) << text;
   for (int v = 1; v <= 4; ++v) {
     const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
-    EXPECT_GT(lines(dir + "/in-process" + name).size(), 1500u);
+    EXPECT_GT(lines(dir + "/in-process" + name).size(), static_cast<size_t>(seconds * 100));
     EXPECT_TRUE(read_file(out + name) == read_file(dir + "/in-process" + name))
         << "vehicle " << v << ": the run over hosts differs from the in-process one";
   }
@@ -171,7 +173,7 @@ TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   // Each host's `landsim host` ends with its services, when the run has ended.
   for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
-  expect_in_process_histories(dir, file, out);
+  expect_in_process_histories(dir, file, out, 15);
   // The other hosts' logs, each in its own folder of the run folder (the test hosts share this file system).
   EXPECT_TRUE(std::filesystem::exists(out + "/plant_host/plant.log"));
   EXPECT_TRUE(std::filesystem::exists(out + "/world_host/atmosphere.log"));
@@ -179,32 +181,61 @@ TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
   std::cout << "  15 s of the shared world over three hosts in " << wall << " s (start-up included)\n";
 }
 
-TEST(Deployment, TwoPercentLossBetweenHostsChangesNoHistory) {
-  // 20 of every 1000 UDP datagrams between the hosts dropped at random on the bridge (nftables: no netem here); the
-  // reliable topics resend them. Delay is not built (docs/deployment.md "Test hosts").
+TEST(Deployment, DelayAndLossBetweenHostsChangeNoHistory) {
+  // Every UDP datagram between the hosts held for 20 ms ± 5 ms (uniformly: they overtake each other) and 20 of every
+  // 1000 dropped at random, on the bridge (test-network delay and loss: no netem here); the reliable topics resend
+  // what is lost and put back in order what overtook. Each frame waits for several crossings of the delay, so the run
+  // is short: 3 s of the shared world.
   if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
-  if (system("command -v nft > /dev/null") != 0) GTEST_SKIP() << "needs nft (nftables, deploy/install-deps)";
+  for (const char* tool : {"nft", "iptables-legacy"})
+    if (system(("command -v " + std::string(tool) + " > /dev/null").c_str()) != 0)
+      GTEST_SKIP() << "needs " << tool << " (deploy/install-deps)";
   const std::string dir = temp_dir();
-  const std::string file = scenario_copy(dir, "shared_world.yaml", 15);
+  const double seconds = 3;
+  const std::string file = scenario_copy(dir, "shared_world.yaml", seconds);
   TestNetwork net(dir);
   ASSERT_TRUE(net.up);
   std::string text;
-  ASSERT_EQ(run({kNetwork, "loss", net.name, "20"}, &text, dir), 0) << text;
+  ASSERT_EQ(run({"/usr/bin/env", "LINK_DELAY=" + bin("landsim-link-delay"), kNetwork, "delay", net.name, "20", "5"},
+                &text, dir),
+            0)
+      << text;
+  // The delay is there: a round trip between two hosts takes two crossings. The ping goes before the run, through
+  // world_host's discovery server alone: a discovery server ignores the domain (docs/deployment.md "Discovery"), so
+  // a ping beside a run's services would meet them.
+  const std::string plant = host_profile(dir, "plant_host"), crew = host_profile(dir, "crew_host");
+  Process server = start(net.on(2, "", {bin("landsim"), "host", kDeployment, "--host", "world_host", "--logs", dir}),
+                         dir + "/host-world-ping.txt");
+  Process pong = start(net.on(1, plant, {bin("landsim-dds-ping"), "pong", "7"}), dir + "/pong.txt");
+  std::smatch rtt;
+  const std::string pinged = ping(net, crew, 50, "delayed");
+  ASSERT_TRUE(std::regex_search(pinged, rtt, std::regex("p50 ([0-9.]+)"))) << pinged;
+  EXPECT_GT(std::stod(rtt[1]), 30000) << "no delay between the hosts: " << pinged;
+  kill(pong.pid, SIGTERM);
+  pong.wait_for(5);
+  kill(server.pid, SIGTERM);
+  EXPECT_EQ(server.wait_for(10), 0) << server.output();
+
   const std::string out = dir + "/three-hosts";
   std::vector<Process> hosts = start_other_hosts(net, file, out);
+  ASSERT_EQ(run({kNetwork, "loss", net.name, "20"}, &text, dir), 0) << text;
   ASSERT_EQ(run(net.on(3, "", {bin("landsim"), "run", file, "--deployment", kDeployment, "--out", out}), &text, dir), 0)
       << text;
   for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
-  std::string dropped;
+  std::string dropped, delayed;
   run({kNetwork, "dropped", net.name}, &dropped, dir);
   EXPECT_GT(std::atol(dropped.c_str()), 0) << "the loss dropped nothing: it proves nothing";
-  expect_in_process_histories(dir, file, out);
+  EXPECT_EQ(run({kNetwork, "delay", net.name, "0", "0"}, &delayed, dir), 0) << delayed;
+  EXPECT_NE(delayed.find("delayed "), std::string::npos) << delayed;
+  expect_in_process_histories(dir, file, out, seconds);
   // The run's own line at its end: "(distributed, …, 1.23 s wall, real-time factor 4.5x)".
   std::string factor;
   const std::regex figure("[0-9.]+ s wall, real-time factor [0-9.]+x");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), figure); it != std::sregex_iterator(); ++it)
     factor = it->str();
-  std::cout << "  2 % loss: " << std::atol(dropped.c_str()) << " datagrams dropped, " << factor << "\n";
+  std::cout << "  20 ms ± 5 ms and 2 % loss: a round trip p50 " << rtt[1] << " µs; "
+            << std::atol(dropped.c_str()) << " datagrams dropped, " << delayed.substr(0, delayed.find('\n')) << "; "
+            << factor << "\n";
 }
 
 // The orchestrator on crew_host with the run paced at 2× real time, and plant_host's link cut 4 s after it started.
@@ -277,7 +308,7 @@ TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   EXPECT_EQ(r.orchestrator->wait_for(60), 0) << r.orchestrator->output();
   for (Process& h : r.hosts) h.wait_for(20);
   EXPECT_NE(read_file(r.out + "/world_host/discovery-0.log").size(), 0u);
-  expect_in_process_histories(r.dir, r.file, r.out);
+  expect_in_process_histories(r.dir, r.file, r.out, 20);
 }
 
 TEST(Deployment, ALinkCutLongerThanTheLeaseStopsTheRunNamingTheHostAndLeavesNothingRunning) {
