@@ -98,6 +98,26 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
+    <!-- The services' logs of a run over hosts (docs/deployment.md "Logs"): reliable and whole, kept for an
+         orchestrator that matches late. -->
+    <data_writer profile_name="log">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="log">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
     <!-- Requests to the trajectory optimizer and its replies (docs/trajopt.md): reliable, volatile (a request is for
          the service running now), unkeyed (the request id is a field: docs/trajopt.md); keep-last 256 holds
          the replies of many requests in flight (progress ones included) until the readers take them. -->

@@ -1,19 +1,23 @@
 #pragma once
 // The topology of a scenario's run (libs/dds topology.hpp): a ship service when it has a ship, a pilot service when
-// a vehicle has a pilot, landsim-trajopt when a vehicle flies the anthropocentric trajectory.
+// a vehicle has a pilot, landsim-trajopt when a vehicle flies the anthropocentric trajectory; `landsim host`s when
+// it is spread over hosts (over_hosts: a deployment with services on other hosts than the orchestrator's).
 #include "landsim/dds/topology.hpp"
 #include "landsim/sim/scenario.hpp"
 
 namespace landsim::services {
 
-inline landsim::dds::Topology run_topology(const sim::Scenario& s) {
+inline landsim::dds::Topology run_topology(const sim::Scenario& s, bool over_hosts = false) {
   landsim::dds::RunShape shape;
+  shape.hosts = over_hosts;
+  std::vector<unsigned> vehicles;
   shape.ship = s.ship.has_value();
   for (const auto& v : s.vehicles) {
     shape.pilot = shape.pilot || v.pilot.has_value();
     shape.anthropocentric = shape.anthropocentric || v.anthropocentric;
+    vehicles.push_back(static_cast<unsigned>(v.id));
   }
-  return landsim::dds::Topology(shape);
+  return landsim::dds::Topology(shape, vehicles);
 }
 
 }  // namespace landsim::services

@@ -1,5 +1,6 @@
 #include "deployment.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,9 +15,58 @@
 namespace landsim::orchestrator {
 
 sim::Deployment load_deployment(const std::string& file) {
-  std::vector<std::string> services;
-  for (dds::Role r : dds::every_service()) services.push_back(dds::role_name(r));
+  sim::DeploymentServices services;
+  for (dds::Role r : dds::every_service()) services.known.push_back(dds::role_name(r));
+  // Those with --vehicles: one process a vehicle's share (docs/topic-contract.md "Starting a service by hand").
+  for (dds::Role r : {dds::Role::plant, dds::Role::autopilot, dds::Role::pilot}) services.per_vehicle.push_back(dds::role_name(r));
   return sim::load_deployment(file, services);
+}
+
+std::vector<Launch> place(const sim::Deployment& d, const std::string& here, const std::vector<Launch>& run,
+                          const std::vector<unsigned>& vehicles) {
+  std::vector<Launch> out;
+  for (const Launch& l : run) {
+    const std::string service = l.name();
+    const std::vector<const sim::DeploymentHost*> hosts = d.hosts_of(service);
+    if (hosts.empty()) throw UsageError(d.file + ": no host runs the " + service + " this scenario's run has");
+    for (unsigned v : vehicles)
+      if (std::none_of(hosts.begin(), hosts.end(), [&](const auto* h) { return h->serves(service, v); }))
+        throw UsageError(d.file + ": no host runs the " + service + " of vehicle " + std::to_string(v));
+    bool elsewhere = false;
+    for (const sim::DeploymentHost* h : hosts) {
+      const auto share = h->vehicles.find(service);
+      if (share != h->vehicles.end())
+        for (unsigned v : share->second)
+          if (std::find(vehicles.begin(), vehicles.end(), v) == vehicles.end())
+            throw UsageError(d.file + ": host " + h->name + "'s " + service + " serves vehicle " + std::to_string(v) +
+                             ", which the scenario does not have");
+      if (h->name != here) {
+        elsewhere = true;
+        continue;
+      }
+      Launch mine = l;
+      mine.elsewhere = false;
+      if (share != h->vehicles.end()) {
+        std::string ids;
+        for (unsigned v : share->second) ids += (ids.empty() ? "" : ",") + std::to_string(v);
+        mine.args.insert(mine.args.end(), {"--vehicles", ids});
+      }
+      out.push_back(mine);
+    }
+    if (elsewhere) {
+      out.push_back(l);
+      out.back().elsewhere = true;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> other_hosts(const sim::Deployment& d, const dds::Topology& run) {
+  std::vector<std::string> out;
+  for (dds::Role r : run.services())
+    for (const sim::DeploymentHost* h : d.hosts_of(dds::role_name(r)))
+      if (h->name != d.orchestrator && std::find(out.begin(), out.end(), h->name) == out.end()) out.push_back(h->name);
+  return out;
 }
 
 const sim::DeploymentHost& deployment_host(const sim::Deployment& d, const std::string& name) {

@@ -25,6 +25,7 @@
 #include "processes.hpp"
 #include "run_folder.hpp"
 #include "run_topology.hpp"
+#include "service_logs.hpp"
 #include "usage_error.hpp"
 
 namespace landsim::orchestrator {
@@ -57,20 +58,12 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 
 int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& service_died) {
   using landsim::dds::Role;
-  const landsim::dds::Topology topology = services::run_topology(s);
-  // Over hosts: the services of the other hosts are started elsewhere, each service of the run placed on one.
   std::optional<sim::Deployment> deployment;
-  std::vector<std::string> without = o.without;
-  if (!o.deployment.empty()) {
-    deployment = load_deployment(o.deployment);
-    for (Role r : topology.services()) {
-      const sim::DeploymentHost* h = deployment->host_of(landsim::dds::role_name(r));
-      if (!h)
-        throw UsageError(o.deployment + ": no host runs the " + landsim::dds::role_name(r) + " this scenario's run has");
-      if (h->name != deployment->orchestrator) without.push_back(landsim::dds::role_name(r));
-    }
-  }
-  const std::vector<Role> elsewhere = started_elsewhere(topology, without, o.attach);  // before anything starts
+  if (!o.deployment.empty()) deployment = load_deployment(o.deployment);
+  // Over hosts, the hosts that send their services' logs (their `landsim host`s are part of the run).
+  const std::vector<std::string> hosts = deployment ? other_hosts(*deployment, services::run_topology(s)) : std::vector<std::string>{};
+  const landsim::dds::Topology topology = services::run_topology(s, !hosts.empty());
+  std::vector<Role> elsewhere = started_elsewhere(topology, o.without, o.attach);  // before anything starts
   const std::string option = o.attach ? "--attach"
                              : deployment ? "--deployment " + o.deployment
                                           : "--without " + join(o.without, ",");
@@ -81,6 +74,11 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   if (!secure.empty()) check_secure_folder(topology, secure);
   std::vector<Launch> services =
       launches(topology, elsewhere, domain, scenario, fs::absolute(o.out).string(), run_id, secure);
+  if (deployment) {  // over hosts: those of the other hosts are started elsewhere, some split between here and there
+    services = place(*deployment, deployment->orchestrator, services, topology.vehicles());
+    for (const Launch& l : services)
+      if (l.elsewhere) elsewhere.push_back(l.role);
+  }
   RunCheckpoints checkpoints(s, o, topology);
   checkpoints.add_arguments(services);
   fs::create_directories(o.out);
@@ -110,6 +108,9 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Reader<landsim::msg::Summary> summaries(p);
+  std::optional<landsim::dds::Reader<landsim::msg::ServiceLog>> logs;  // over hosts
+  std::optional<LogCollector> host_logs;
+  if (topology.has(Role::host)) logs.emplace(p), host_logs.emplace(o.out, hosts);
   const landsim::dds::Readiness own(p.endpoints(), Role::orchestrator, topology, p.roster());
 
   // Who came and who went (roster.hpp), under the lock: a member of the run that is gone stops it; a second
@@ -127,10 +128,13 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
           gone = "the orchestrator's host" + (deployment ? " " + deployment->orchestrator : std::string()) + ": " + n.text();
       } else if (n.kind == landsim::dds::Notice::Kind::gone) {
         if (gone.empty()) {
-          gone = "service " + n.text(), service_died = true;  // --restart-failed restarts it
+          const bool host = n.who.role == Role::host;  // a host's `landsim host`, its name the host's
+          gone = (host ? "the supervisor of host " : "service ") + n.text(), service_died = !host;  // --restart-failed
           // Over hosts, the host too: a lease that ran out there is most often the host's link.
           const sim::DeploymentHost* h =
-              deployment && n.who.role ? deployment->host_of(landsim::dds::role_name(*n.who.role)) : nullptr;
+              !deployment || !n.who.role ? nullptr
+              : host                     ? deployment->host(n.who.name)
+                                         : deployment->host_of(landsim::dds::role_name(*n.who.role), n.who.vehicles);
           if (h && h->name != deployment->orchestrator) {
             std::ostringstream where;
             where << "; it runs on host " << h->name << " (" << h->address << ")";
@@ -167,7 +171,8 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
       children.spawn(l.name(), l.program, l.args, o.out + "/" + l.name() + ".log");
 
   const auto start = Clock::now();
-  std::set<std::string> ready;  // the roles (and names) that announced ready
+  // The roles that announced ready, each with the vehicles of its ready services (none: one serves them all).
+  std::map<std::string, std::optional<std::set<unsigned>>> ready;
   std::map<unsigned, Progress> progress;
   for (const auto& v : s.vehicles) progress[static_cast<unsigned>(v.id)] = {};
   checkpoints.resume(progress);
@@ -180,7 +185,14 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   const auto take = [&] {
     watch();
     for (auto& e : events.pending()) {
-      if (e.kind() == "ready") ready.insert({e.text().to_string(), e.source().to_string()});
+      if (e.kind() == "ready") {  // "plant", or "plant 1,2" from one that serves some vehicles
+        const std::string text = e.text().to_string();
+        const std::size_t space = text.find(' ');
+        auto& served = ready.try_emplace(text.substr(0, space), std::set<unsigned>{}).first->second;
+        if (space == std::string::npos) served.reset();
+        else if (served)
+          for (unsigned v : landsim::dds::vehicle_list(text.substr(space + 1))) served->insert(v);
+      }
       if (e.kind() == "recorded") recorded = true;
       if (e.kind() == "write_failed") write_failed = e.text().to_string(), failed_writer = e.source().to_string();
       checkpoints.heard(e);
@@ -191,6 +203,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
     for (auto& m : ends.pending())
       if (auto it = progress.find(m.vehicle()); it != progress.end()) it->second.ended = true;
     for (auto& m : summaries.pending()) summary[m.vehicle()] = m;
+    if (logs) host_logs->take(logs->pending());
     events.pending().clear();
     states.pending().clear();
     ends.pending().clear();
@@ -225,17 +238,30 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
     // The services started elsewhere learn of the stop only from the grant: it reaches them before we leave.
     if (!elsewhere.empty()) grants.acknowledged(std::chrono::seconds(1));
   };
+  // Over hosts: the other hosts' logs, whole once their services have ended after the stop (a host cut off cannot
+  // send them: it keeps its own).
+  const auto collect_logs = [&](std::chrono::seconds limit) {
+    if (host_logs && !p.wait_until([&] { take(); return host_logs->complete(); }, limit))
+      std::cerr << "landsim: the logs of " << host_logs->missing() << " did not all arrive in " << limit.count()
+                << " s (what did is in " << o.out << "/logs; each host keeps its own)\n";
+  };
   const auto fail = [&](const std::string& why, const std::vector<std::string>& hints = {}) {
     std::cerr << "landsim: " << why << "; stopping the run\n";
     for (const auto& h : hints) std::cerr << "landsim: " << h << "\n";
     stop(why);
     children.stop_all(1.5);
+    collect_logs(std::chrono::seconds(5));
     return 4;
   };
   const auto not_ready = [&](const std::vector<Role>& roles) {
     std::vector<Role> out;
-    for (Role r : roles)
-      if (!ready.count(landsim::dds::role_name(r))) out.push_back(r);
+    for (Role r : roles) {
+      const auto it = ready.find(landsim::dds::role_name(r));
+      const bool every = it != ready.end() && (!it->second || std::all_of(progress.begin(), progress.end(), [&](const auto& v) {
+                                                 return it->second->count(v.first);
+                                               }));
+      if (!every) out.push_back(r);
+    }
     return out;
   };
   const auto all_ready = [&] { return not_ready(topology.services()).empty() && own.matched(); };  // under the lock
@@ -374,6 +400,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
   stop("end of run");
   children.stop_all(5.0);
+  collect_logs(std::chrono::seconds(15));
 
   sim::RunResult r;
   for (const auto& v : s.vehicles) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "landsim/dds/participant.hpp"
@@ -14,6 +15,7 @@
 #include "deployment.hpp"
 #include "launch.hpp"
 #include "run_topology.hpp"
+#include "service_logs.hpp"
 #include "usage_error.hpp"
 
 namespace landsim::orchestrator {
@@ -24,7 +26,9 @@ int host(const HostOptions& o) {
   if (!o.address.empty()) {  // a machine outside the file: a consumer of the run
     in_addr a{};
     if (inet_pton(AF_INET, o.address.c_str(), &a) != 1) throw UsageError("--address " + o.address + ": not an IPv4 address");
-    std::cout << host_profile_text(d, {"outside", o.address, {}, 0});
+    sim::DeploymentHost outside;
+    outside.name = "outside", outside.address = o.address;
+    std::cout << host_profile_text(d, outside);
     return 0;
   }
   const sim::DeploymentHost& me = deployment_host(d, o.host);
@@ -35,23 +39,36 @@ int host(const HostOptions& o) {
   // The run's services placed here, checked before anything starts.
   std::vector<Launch> services;
   std::string out;
+  int domain = o.domain >= 0 ? o.domain : d.domain;
   if (!o.scenario.empty()) {
     const sim::Scenario s = sim::load_scenario(o.scenario);
     out = fs::absolute(o.out.empty() ? "runs/" + fs::path(o.scenario).stem().string() : o.out).string();
-    const int domain = o.domain >= 0 ? o.domain : d.domain;
     // No run id: each joins the run of the domain's orchestrator (roster.hpp).
-    for (const Launch& l : launches(services::run_topology(s), {}, domain, fs::absolute(o.scenario).string(), out, "", ""))
-      if (std::find(me.services.begin(), me.services.end(), l.name()) != me.services.end()) services.push_back(l);
+    const dds::Topology run = services::run_topology(s);
+    for (const Launch& l : place(d, me.name, launches(run, {}, domain, fs::absolute(o.scenario).string(), out, "", ""),
+                                 run.vehicles()))
+      if (!l.elsewhere) services.push_back(l);
   }
   const std::string logs = !o.log_folder.empty() ? o.log_folder : services.empty() ? "." : out + "/" + me.name;
   use_host_profile(d, me, logs);
   dds::install_signal_handlers();
   Processes children;
   const int servers = start_discovery_servers(d, me, children, logs);
+  // With a run's services, this host is part of the run (Role::host): it forwards their logs to the orchestrator.
+  std::optional<dds::Participant> participant;
+  std::optional<LogForwarder> forwarder;
+  if (!services.empty()) {
+    participant.emplace(domain, dds::Member::me(dds::Role::host, me.name, ""));
+    forwarder.emplace(*participant, me.name);
+    for (const sim::DiscoveryServer* server : {&d.primary, d.backup ? &*d.backup : nullptr})
+      if (server && server->host == me.name)
+        forwarder->watch("discovery-" + std::to_string(server->id), logs + "/discovery-" + std::to_string(server->id) + ".log");
+  }
   std::vector<pid_t> service_pids;
   for (const Launch& l : services) {
     children.spawn(l.name(), l.program, l.args, logs + "/" + l.name() + ".log");
     service_pids.push_back(children.children().back().pid);
+    forwarder->watch(l.name(), logs + "/" + l.name() + ".log");
     std::cout << "landsim: host " << me.name << ": " << l.command_line() << std::endl;
   }
   if (!servers && services.empty()) {
@@ -71,11 +88,16 @@ int host(const HostOptions& o) {
       if (!service || !well)
         std::cerr << "landsim: host " << me.name << ": " << gone->name << " " << Processes::describe(*gone) << std::endl;
       if (service && !well) failed += (failed.empty() ? "" : ", ") + gone->name;
+      if (service) forwarder->ended(gone->name);
       continue;
     }
+    if (forwarder) forwarder->forward();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   children.stop_all(5.0);
+  if (forwarder && !forwarder->finish(std::chrono::seconds(10)))
+    std::cerr << "landsim: host " << me.name << ": the orchestrator did not take every log line in 10 s (they are in "
+              << logs << ")\n";
   if (!failed.empty()) {
     std::cerr << "landsim: host " << me.name << ": did not end well: " << failed << " (logs in " << logs << ")\n";
     return 1;

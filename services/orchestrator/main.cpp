@@ -199,6 +199,11 @@ int main(int argc, char** argv) {
     std::cerr << "landsim: --deployment places every service: not with --attach, --without or --in-process\n";
     return 2;
   }
+  if (!dist.deployment.empty() && !dist.secure.empty()) {
+    std::cerr << "landsim: --secure over hosts is not built: `landsim host` starts its services without DDS Security "
+                 "(docs/deployment.md)\n";
+    return 2;
+  }
   if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process || !dist.deployment.empty())) {
     std::cerr << "landsim: --restart-failed restarts the services it started: not with --attach, --without, "
                  "--deployment or --in-process\n";

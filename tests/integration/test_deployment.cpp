@@ -111,11 +111,12 @@ TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePri
 }
 
 // `landsim host … --scenario file --out out` on plant_host and world_host: what an ssh line would start there.
-std::vector<Process> start_other_hosts(const TestNetwork& net, const std::string& file, const std::string& out) {
+std::vector<Process> start_other_hosts(const TestNetwork& net, const std::string& file, const std::string& out,
+                                       const std::string& deployment = kDeployment) {
   std::vector<Process> hosts;
   int i = 1;
   for (const char* host : {"plant_host", "world_host"}) {
-    hosts.push_back(start(net.on(i, "", {bin("landsim"), "host", kDeployment, "--host", host, "--scenario", file,
+    hosts.push_back(start(net.on(i, "", {bin("landsim"), "host", deployment, "--host", host, "--scenario", file,
                                          "--out", out}),
                           net.dir + "/host-" + host + ".txt"));
     ++i;
@@ -174,11 +175,63 @@ TEST(Deployment, ThreeHostsFlyTheSharedWorldBitForBitAsInProcess) {
   // Each host's `landsim host` ends with its services, when the run has ended.
   for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
   expect_in_process_histories(dir, file, out, 15);
-  // The other hosts' logs, each in its own folder of the run folder (the test hosts share this file system).
-  EXPECT_TRUE(std::filesystem::exists(out + "/plant_host/plant.log"));
-  EXPECT_TRUE(std::filesystem::exists(out + "/world_host/atmosphere.log"));
+  // The other hosts' logs: each host's own, in its folder of the run folder (the test hosts share this file system),
+  // and the copies their `landsim host` sent over DDS into the orchestrator's logs/ (as without a shared one).
+  for (const char* log : {"plant_host/plant.log", "world_host/atmosphere.log", "world_host/ship.log",
+                          "world_host/discovery-0.log"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/logs/" + log)) << log;
+    EXPECT_TRUE(read_file(out + "/logs/" + log) == read_file(out + "/" + log)) << log;
+  }
+  EXPECT_NE(read_file(out + "/logs/world_host/discovery-0.log").find("Server is running"), std::string::npos);
   EXPECT_NE(read_file(out + "/manifest.txt").find("deployment " + kDeployment), std::string::npos);
   std::cout << "  15 s of the shared world over three hosts in " << wall << " s (start-up included)\n";
+}
+
+TEST(Deployment, VehiclesSplitOverTwoHostsFlyBitForBitAsInProcess) {
+  // split_vehicles.yaml: the plant and the autopilot of vehicles 1 and 2 on plant_host, those of vehicles 3 and 4 on
+  // crew_host beside the recorder and the orchestrator (which starts its host's share itself), the world on
+  // world_host. Readiness waits for both shares (each vehicle's plant and autopilot).
+  if (const std::string why = no_test_hosts(); !why.empty()) GTEST_SKIP() << why;
+  const std::string split = std::string(LANDSIM_SOURCE_DIR) + "/deploy/deployments/split_vehicles.yaml";
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 10);
+  TestNetwork net(dir);
+  ASSERT_TRUE(net.up);
+  const std::string out = dir + "/split";
+  std::vector<Process> hosts = start_other_hosts(net, file, out, split);
+  std::string text;
+  ASSERT_EQ(run(net.on(3, "", {bin("landsim"), "run", file, "--deployment", split, "--out", out, "--quiet"}), &text,
+                dir),
+            0)
+      << text;
+  for (Process& h : hosts) EXPECT_EQ(h.wait_for(20), 0) << h.output();
+  EXPECT_NE(hosts[0].output().find("--vehicles 1,2"), std::string::npos) << hosts[0].output();
+  expect_in_process_histories(dir, file, out, 10);
+  // Each share's log where it ran: vehicles 1–2's plant on plant_host, vehicles 3–4's in the orchestrator's folder.
+  EXPECT_TRUE(std::filesystem::exists(out + "/plant_host/plant.log"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/plant.log"));
+  EXPECT_NE(read_file(out + "/manifest.txt").find("started elsewhere plant atmosphere ship autopilot"), std::string::npos)
+      << read_file(out + "/manifest.txt");
+}
+
+TEST(Deployment, AScenarioWhoseVehiclesTheSplitDoesNotMatchIsRefusedBeforeAnythingStarts) {
+  // split_vehicles.yaml serves vehicles 1–4; elevator_step.yaml has one. Both commands refuse it (status 2), naming
+  // the deployment file, before a discovery server or a service is started.
+  const std::string split = std::string(LANDSIM_SOURCE_DIR) + "/deploy/deployments/split_vehicles.yaml";
+  const std::string dir = temp_dir();
+  const std::string file = scenario_copy(dir, "elevator_step.yaml");
+  for (const std::vector<std::string>& command :
+       {std::vector<std::string>{bin("landsim"), "run", file, "--deployment", split, "--out", dir + "/run"},
+        std::vector<std::string>{bin("landsim"), "host", split, "--host", "plant_host", "--scenario", file, "--out",
+                                 dir + "/run"}}) {
+    std::string text;
+    EXPECT_EQ(run(command, &text, dir), 2) << text;
+    EXPECT_NE(text.find(split + ": host plant_host's plant serves vehicle 2, which the scenario does not have"),
+              std::string::npos)
+        << text;
+  }
+  EXPECT_EQ(find_process({"fast-discovery-server", "-l 10.237.0.1"}), -1);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run/plant_host"));
 }
 
 TEST(Deployment, DelayAndLossBetweenHostsChangeNoHistory) {
@@ -325,6 +378,10 @@ TEST(Deployment, ALinkCutLongerThanTheLeaseStopsTheRunNamingTheHostAndLeavesNoth
   // plant did not end well), and so does the world's.
   EXPECT_EQ(r.hosts[0].wait_for(60), 1) << r.hosts[0].output();
   EXPECT_EQ(r.hosts[1].wait_for(30), 0) << r.hosts[1].output();
+  // The world's logs came over DDS; the cut-off host's could not.
+  EXPECT_TRUE(std::filesystem::exists(r.out + "/logs/world_host/atmosphere.log"));
+  EXPECT_NE(r.orchestrator->output().find("the logs of plant_host did not all arrive"), std::string::npos)
+      << r.orchestrator->output();
   const std::vector<std::string> left = left_running(r.net);
   EXPECT_TRUE(left.empty()) << "still running: " << left.front();
   std::cout << "  the run stopped " << after << " s after the cut (lease 10 s)\n";

@@ -12,15 +12,6 @@ namespace {
 
 constexpr const char* kMagic = "landsim/1";
 
-std::vector<unsigned> vehicle_list(const std::string& text) {
-  std::vector<unsigned> out;
-  std::stringstream in(text);
-  std::string word;
-  while (std::getline(in, word, ','))
-    if (!word.empty()) out.push_back(static_cast<unsigned>(std::stoul(word)));
-  return out;
-}
-
 // Field values never hold the separators.
 std::string clean(std::string s) {
   std::replace(s.begin(), s.end(), ';', ',');
@@ -44,6 +35,15 @@ Member Member::me(std::optional<Role> role, const std::string& name, const std::
                 .count();
   m.vehicles = vehicle_list(vehicles);
   return m;
+}
+
+std::vector<unsigned> vehicle_list(const std::string& text) {
+  std::vector<unsigned> out;
+  std::stringstream in(text);
+  std::string word;
+  while (std::getline(in, word, ','))
+    if (!word.empty()) out.push_back(static_cast<unsigned>(std::stoul(word)));
+  return out;
 }
 
 std::string Member::describe() const {

@@ -1,6 +1,7 @@
 #include "landsim/dds/readiness.hpp"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace landsim::dds {
@@ -21,7 +22,7 @@ std::string mismatch(Role role, const std::string& what) {
 }  // namespace
 
 Readiness::Readiness(const std::vector<const Endpoint*>& endpoints, Role role, const Topology& run, const Roster& roster)
-    : roster_(roster) {
+    : roster_(roster), vehicles_(roster.me().vehicles.empty() ? run.vehicles() : roster.me().vehicles) {
   for (const Endpoint* e : endpoints) {
     if (!Topology::in_table(role, e->direction(), e->topic()))
       throw std::logic_error(mismatch(role, std::string("it ") + direction_name(e->direction()) + " " + e->topic() +
@@ -40,9 +41,18 @@ Readiness::Readiness(const std::vector<const Endpoint*>& endpoints, Role role, c
 std::vector<Role> Readiness::missing(const Need& n) const {
   const std::vector<ParticipantId> ids = n.endpoint->matched_participants();
   std::vector<Role> out;
-  for (Role peer : n.peers)
-    if (std::none_of(ids.begin(), ids.end(), [&](const ParticipantId& id) { return roster_.owns(id, peer); }))
-      out.push_back(peer);
+  for (Role peer : n.peers) {
+    bool every = false;  // an owner that serves every vehicle
+    std::set<unsigned> served;
+    for (const ParticipantId& id : ids)
+      if (const Member* m = roster_.owning(id, peer)) {
+        every = every || m->vehicles.empty() || vehicles_.empty();
+        served.insert(m->vehicles.begin(), m->vehicles.end());
+      }
+    const bool covered = every || (!vehicles_.empty() && std::all_of(vehicles_.begin(), vehicles_.end(),
+                                                                       [&](unsigned v) { return served.count(v); }));
+    if (!covered) out.push_back(peer);
+  }
   return out;
 }
 

@@ -12,8 +12,11 @@ namespace {
 // The older of two claimants owns the role (ties: the lower pid; one host's clock orders its processes).
 bool older(const Member& a, const Member& b) { return a.since != b.since ? a.since < b.since : a.pid < b.pid; }
 
+// Two claimants of one place: the same role in the same run for a common vehicle — or, for `landsim host`, the same
+// host name.
 bool same_slot(const Member& a, const Member& b) {
-  return a.role && b.role && *a.role == *b.role && same_run(a, b) && overlap(a, b);
+  return a.role && b.role && *a.role == *b.role && same_run(a, b) &&
+         (*a.role == Role::host ? a.name == b.name : overlap(a, b));
 }
 
 // trajopt serves any client (landsim optimize, tests, tools): its request and reply topics are open
@@ -131,10 +134,13 @@ void Roster::refused(const ParticipantId& id, std::string_view topic) {
   notices_.push_back({Notice::Kind::refused_writer, who, {}, std::string(topic), {}});
 }
 
-bool Roster::owns(const ParticipantId& id, Role role) const {
+bool Roster::owns(const ParticipantId& id, Role role) const { return owning(id, role) != nullptr; }
+
+const Member* Roster::owning(const ParticipantId& id, Role role) const {
   const auto it = entries_.find(id);
-  return it != entries_.end() && it->second.alive && !it->second.duplicate && of_run(it->second) &&
-         it->second.member->role == role;
+  const bool owner = it != entries_.end() && it->second.alive && !it->second.duplicate && of_run(it->second) &&
+                     it->second.member->role == role;
+  return owner ? &*it->second.member : nullptr;
 }
 
 std::optional<Member> Roster::owner(Role role) const {

@@ -83,7 +83,8 @@ void Service::announce_ready(const Topology& run) {
               << readiness.waiting_for() << std::endl;
   }
   if (stopping()) return;
-  event(0, -1, 0.0, "ready", role_name(options_.role));
+  // With --vehicles, the vehicles after the role ("plant 1,2"): the orchestrator waits until they are all served.
+  event(0, -1, 0.0, "ready", role_name(options_.role) + (options_.vehicles.empty() ? "" : " " + options_.vehicles));
 }
 
 void Service::take_grants() {

@@ -12,7 +12,7 @@ namespace {
 namespace msg = landsim::msg;
 
 // When a role takes part in a run, or a row of the table holds.
-enum class When { always, ship, pilot, anthropocentric };
+enum class When { always, ship, pilot, anthropocentric, hosts };
 
 bool holds(When w, const RunShape& s) {
   switch (w) {
@@ -20,6 +20,7 @@ bool holds(When w, const RunShape& s) {
     case When::ship: return s.ship;
     case When::pilot: return s.pilot;
     case When::anthropocentric: return s.anthropocentric;
+    case When::hosts: return s.hosts;
   }
   return false;
 }
@@ -40,6 +41,7 @@ constexpr RoleEntry kRoles[] = {
     {Role::pilot, "pilot", When::pilot},
     {Role::recorder, "recorder", When::always},
     {Role::trajopt, "trajopt", When::anthropocentric},
+    {Role::host, "host", When::hosts},
 };
 
 struct Row {
@@ -62,6 +64,7 @@ constexpr const char* kConfig = Topic<msg::RunConfig>::name;
 constexpr const char* kSummary = Topic<msg::Summary>::name;
 constexpr const char* kRequest = Topic<msg::OptimizationRequest>::name;
 constexpr const char* kReply = Topic<msg::OptimizationReply>::name;
+constexpr const char* kLog = Topic<msg::ServiceLog>::name;
 
 // The table (DESIGN "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes what"). Every
 // service writes `event` (its ready, and what happens) and reads `step_grant` (the window, and the run's stop):
@@ -73,6 +76,7 @@ constexpr Row kTable[] = {
     {Role::orchestrator, R, kEnd, When::always},
     {Role::orchestrator, R, kEvent, When::always},
     {Role::orchestrator, R, kSummary, When::always},
+    {Role::orchestrator, R, kLog, When::hosts},  // into the run folder
 
     {Role::plant, W, kState, When::always},
     {Role::plant, W, kEnd, When::always},
@@ -120,6 +124,8 @@ constexpr Row kTable[] = {
     {Role::trajopt, W, kEvent, When::always},
     {Role::trajopt, R, kRequest, When::always},
     {Role::trajopt, R, kGrant, When::always},
+
+    {Role::host, W, kLog, When::always},  // its services' logs
 };
 
 const RoleEntry& entry(Role r) {
@@ -141,11 +147,11 @@ const char* direction_name(Direction d) { return d == Direction::write ? "writes
 std::vector<Role> every_service() {
   std::vector<Role> out;
   for (const auto& e : kRoles)
-    if (e.role != Role::orchestrator) out.push_back(e.role);
+    if (e.role != Role::orchestrator && e.role != Role::host) out.push_back(e.role);
   return out;
 }
 
-Topology::Topology(const RunShape& shape) : shape_(shape) {
+Topology::Topology(const RunShape& shape, std::vector<unsigned> vehicles) : shape_(shape), vehicles_(std::move(vehicles)) {
   for (const auto& e : kRoles)
     if (holds(e.when, shape)) roles_.push_back(e.role);
   for (const auto& row : kTable)
@@ -155,7 +161,7 @@ Topology::Topology(const RunShape& shape) : shape_(shape) {
 std::vector<Role> Topology::services() const {
   std::vector<Role> out;
   for (Role r : roles_)
-    if (r != Role::orchestrator) out.push_back(r);
+    if (r != Role::orchestrator && r != Role::host) out.push_back(r);
   return out;
 }
 

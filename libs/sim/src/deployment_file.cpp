@@ -27,7 +27,28 @@ bool is_host_address(const std::string& s) {
   return first != 0 && first < 224 && last != 0 && last != 255;
 }
 
-DeploymentHost read_host(Fields& f, const std::vector<std::string>& known) {
+// `vehicles: {plant: [1, 2]}`: which vehicles the host's share of a split service serves.
+void read_vehicles(Fields& f, DeploymentHost& h, const DeploymentServices& known) {
+  if (!f.has("vehicles")) return;
+  Fields v = f.child("vehicles");
+  for (const std::string& service : v.keys()) {
+    if (std::find(known.per_vehicle.begin(), known.per_vehicle.end(), service) == known.per_vehicle.end())
+      throw v.error(service, "only " + list_of(known.per_vehicle) + " may be split over hosts by vehicle");
+    if (!h.runs(service)) throw v.error(service, "'" + service + "' is not among this host's services");
+    std::vector<unsigned>& ids = h.vehicles[service];
+    for (double id : v.list_of_numbers(service)) {
+      if (id != std::floor(id) || id < 1 || id > 1e6) throw v.error(service, "give vehicle ids, whole numbers ≥ 1");
+      if (std::find(ids.begin(), ids.end(), static_cast<unsigned>(id)) != ids.end())
+        throw v.error(service, "vehicle " + std::to_string(static_cast<unsigned>(id)) + " is named twice");
+      ids.push_back(static_cast<unsigned>(id));
+    }
+    if (ids.empty()) throw v.error(service, "give the vehicles it serves here (or leave it out: all of them)");
+  }
+  v.finish();
+}
+
+DeploymentHost read_host(Fields& f, const DeploymentServices& services) {
+  const std::vector<std::string>& known = services.known;
   DeploymentHost h;
   h.line = f.line();
   h.name = f.text("name");
@@ -42,6 +63,7 @@ DeploymentHost read_host(Fields& f, const std::vector<std::string>& known) {
   for (std::size_t i = 0; i < h.services.size(); ++i)
     if (std::count(h.services.begin(), h.services.end(), h.services[i]) > 1)
       throw f.error("services", "'" + h.services[i] + "' is named twice");
+  read_vehicles(f, h, services);
   f.finish();
   return h;
 }
@@ -69,13 +91,33 @@ const DeploymentHost* Deployment::host(const std::string& name) const {
   return nullptr;
 }
 
-const DeploymentHost* Deployment::host_of(const std::string& service) const {
+bool DeploymentHost::runs(const std::string& service) const {
+  return std::find(services.begin(), services.end(), service) != services.end();
+}
+
+bool DeploymentHost::serves(const std::string& service, unsigned vehicle) const {
+  if (!runs(service)) return false;
+  const auto it = vehicles.find(service);
+  return it == vehicles.end() || std::find(it->second.begin(), it->second.end(), vehicle) != it->second.end();
+}
+
+const DeploymentHost* Deployment::host_of(const std::string& service) const { return host_of(service, {}); }
+
+std::vector<const DeploymentHost*> Deployment::hosts_of(const std::string& service) const {
+  std::vector<const DeploymentHost*> out;
   for (const auto& h : hosts)
-    if (std::find(h.services.begin(), h.services.end(), service) != h.services.end()) return &h;
+    if (h.runs(service)) out.push_back(&h);
+  return out;
+}
+
+const DeploymentHost* Deployment::host_of(const std::string& service, const std::vector<unsigned>& vehicles) const {
+  for (const DeploymentHost* h : hosts_of(service))
+    if (vehicles.empty() || std::any_of(vehicles.begin(), vehicles.end(), [&](unsigned v) { return h->serves(service, v); }))
+      return h;
   return nullptr;
 }
 
-Deployment load_deployment(const std::string& file, const std::vector<std::string>& known_services) {
+Deployment load_deployment(const std::string& file, const DeploymentServices& known_services) {
   Fields root = load_yaml(file);
   Deployment d;
   d.file = file;
@@ -85,9 +127,21 @@ Deployment load_deployment(const std::string& file, const std::vector<std::strin
     if (d.host(h.name)) throw f.error("name", "a second host named '" + h.name + "'");
     for (const auto& other : d.hosts) {
       if (other.address == h.address) throw f.error("address", h.address + " is host '" + other.name + "''s already");
-      for (const auto& s : h.services)
-        if (std::find(other.services.begin(), other.services.end(), s) != other.services.end())
-          throw f.error("services", "'" + s + "' runs on host '" + other.name + "' already");
+      for (const auto& s : h.services) {
+        if (!other.runs(s)) continue;
+        // On two hosts only as shares of a split service: each with its vehicles, none on both.
+        const auto mine = h.vehicles.find(s);
+        if (mine == h.vehicles.end() || !other.vehicles.count(s))
+          throw f.error("services", "'" + s + "' runs on host '" + other.name + "' already" +
+                                        (std::find(known_services.per_vehicle.begin(), known_services.per_vehicle.end(),
+                                                   s) != known_services.per_vehicle.end()
+                                             ? " (to split it by vehicle, give each host its vehicles)"
+                                             : ""));
+        for (unsigned v : mine->second)
+          if (other.serves(s, v))
+            throw f.error("vehicles", "vehicle " + std::to_string(v) + "'s " + s + " runs on host '" + other.name +
+                                          "' already");
+      }
     }
     d.hosts.push_back(std::move(h));
   }

@@ -2,6 +2,8 @@
 // reads each topic, and what a process waits for before it is ready.
 #include <gtest/gtest.h>
 
+#include <deque>
+
 #include <fstream>
 #include <regex>
 #include <set>
@@ -79,7 +81,7 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
 // docs/topic-contract.md renders the table: every role's row names the topics it writes and reads in some run.
 TEST(Topology, TheDocsTableIsTheTableInCode) {
   std::ifstream in(std::string(LANDSIM_SOURCE_DIR) + "/docs/topic-contract.md");
-  const Topology every_run({.ship = true, .pilot = true, .anthropocentric = true});
+  const Topology every_run({.ship = true, .pilot = true, .anthropocentric = true, .hosts = true});
   const auto topics_in = [](const std::string& cell) {
     std::set<std::string> out;
     const std::regex name("`([a-z_]+)`");
@@ -153,6 +155,37 @@ TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedTheOwnersOfItsPeerRoles) {
   air.ids_.push_back(id(3));
   EXPECT_TRUE(atmosphere.matched());
   EXPECT_EQ(atmosphere.waiting_for(), "");
+}
+
+TEST(Readiness, PlantsThatSplitTheVehiclesMakeTheirPeersReadyOnlyTogether) {
+  // Vehicles 1–4, flown by two plants (1,2 and 3,4, each on its own host: docs/deployment.md): the atmosphere, which
+  // serves all four, is ready only once it has matched both; an autopilot of vehicles 3,4 needs the second alone.
+  const Topology run({}, {1, 2, 3, 4});
+  landsim::dds::Member first = member(Role::plant, 11), second = member(Role::plant, 12);
+  first.vehicles = {1, 2}, second.vehicles = {3, 4};
+  for (const bool whole_world : {true, false}) {
+    landsim::dds::Member me = whole_world ? member(Role::atmosphere, 10) : member(Role::autopilot, 10);
+    if (!whole_world) me.vehicles = {3, 4};
+    landsim::dds::Roster roster(me);
+    roster.arrived(id(1), first);
+    roster.arrived(id(2), second);
+    // Every endpoint the table gives the role; only the state reader's matches matter here.
+    std::deque<FakeEndpoint> endpoints;
+    std::vector<const landsim::dds::Endpoint*> all;
+    for (const auto& f : run.flows())
+      if (f.role == *me.role) all.push_back(&endpoints.emplace_back(f.topic, f.direction));
+    FakeEndpoint& state = *std::find_if(endpoints.begin(), endpoints.end(), [](const FakeEndpoint& e) {
+      return e.direction_ == R && std::string(e.topic_) == "landsim/vehicle_state";
+    });
+    const landsim::dds::Readiness r(all, *me.role, run, roster);
+    const auto waits_for_plants = [&] { return r.waiting_for().find("landsim/vehicle_state") != std::string::npos; };
+    state.ids_ = {id(1)};
+    EXPECT_TRUE(waits_for_plants()) << r.waiting_for();
+    state.ids_ = {id(2)};
+    EXPECT_EQ(waits_for_plants(), whole_world) << r.waiting_for();
+    state.ids_ = {id(2), id(1)};
+    EXPECT_FALSE(waits_for_plants()) << r.waiting_for();
+  }
 }
 
 TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {

@@ -10,7 +10,8 @@ namespace {
 
 using namespace landsim::sim;
 
-const std::vector<std::string> kServices{"plant", "atmosphere", "ship", "autopilot", "pilot", "trajopt", "recorder"};
+const DeploymentServices kServices{{"plant", "atmosphere", "ship", "autopilot", "pilot", "trajopt", "recorder"},
+                                   {"plant", "autopilot", "pilot"}};
 const std::string kShipped = "deploy/deployments/three_hosts.yaml";
 
 TEST(DeploymentFile, TheShippedThreeHostsRead) {
@@ -33,10 +34,10 @@ TEST(DeploymentFile, TheShippedThreeHostsRead) {
   EXPECT_EQ(d.domain, 0);
 }
 
-// The shipped file with one edit: refused at `line`, naming `field`, saying `words`.
+// A shipped file (three_hosts.yaml unless given) with one edit: refused at `line`, naming `field`, saying `words`.
 void expect_refused(const std::string& from, const std::string& to, int line, const std::string& field,
-                    const std::string& words) {
-  const std::string file = write_temp("deployment.yaml", edited(source_file(kShipped), from, to));
+                    const std::string& words, const std::string& shipped = kShipped) {
+  const std::string file = write_temp("deployment.yaml", edited(source_file(shipped), from, to));
   try {
     load_deployment(file, kServices);
     ADD_FAILURE() << "accepted: " << to;
@@ -68,6 +69,32 @@ TEST(DeploymentFile, EveryMistakeNamesFileLineAndField) {
   expect_refused("domain: 0", "domain: 233", 21, "domain", "0 to 232");
   expect_refused("lease: 10 s", "lease: 10 m", 22, "lease", "");
   expect_refused("lease: 10 s", "leash: 10 s", 22, "leash", "unknown");
+}
+
+TEST(DeploymentFile, AServiceSplitByVehicleReadsAndOverlapsAreRefused) {
+  const std::string split = "deploy/deployments/split_vehicles.yaml";
+  const Deployment d = load_deployment(std::string(LANDSIM_SOURCE_DIR) + "/" + split, kServices);
+  ASSERT_EQ(d.hosts_of("plant").size(), 2u);
+  EXPECT_EQ(d.host_of("plant", {2})->name, "plant_host");
+  EXPECT_EQ(d.host_of("plant", {4})->name, "crew_host");
+  EXPECT_EQ(d.host_of("plant", {5}), nullptr);
+  EXPECT_EQ(d.host_of("ship", {4})->name, "world_host");  // a service not split serves every vehicle
+  EXPECT_TRUE(d.hosts[2].serves("autopilot", 3));
+  EXPECT_FALSE(d.hosts[2].serves("autopilot", 1));
+  const auto refused = [&](const std::string& from, const std::string& to, int line, const std::string& field,
+                           const std::string& words) { expect_refused(from, to, line, field, words, split); };
+  refused("{plant: [3, 4], autopilot: [3, 4]}", "{plant: [2, 3], autopilot: [3, 4]}", 17, "hosts[2].vehicles",
+          "vehicle 2's plant runs on host 'plant_host' already");
+  refused("{plant: [3, 4], autopilot: [3, 4]}", "{autopilot: [3, 4]}", 16, "hosts[2].services",
+          "'plant' runs on host 'plant_host' already (to split it by vehicle, give each host its vehicles)");
+  refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 2], autopilot: [1, 2], ship: [1]}", 10,
+          "hosts[0].vehicles.ship", "only plant, autopilot, pilot may be split");
+  refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 2], pilot: [1, 2]}", 10, "hosts[0].vehicles.pilot",
+          "not among this host's services");
+  refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 1], autopilot: [1, 2]}", 10, "hosts[0].vehicles.plant",
+          "vehicle 1 is named twice");
+  refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [0.5], autopilot: [1, 2]}", 10, "hosts[0].vehicles.plant",
+          "whole numbers");
 }
 
 }  // namespace

@@ -32,6 +32,9 @@ std::vector<std::uint8_t> user_data(const Member& m);
 // Not a landsim participant (no or foreign user data): nullopt.
 std::optional<Member> member_of(const std::vector<std::uint8_t>& user_data);
 
+// "1,2" → {1, 2} (the --vehicles of a service; empty: none, which means all).
+std::vector<unsigned> vehicle_list(const std::string& text);
+
 // Whether two members belong to one run (an empty run id joins any) and whether their vehicles overlap.
 bool same_run(const Member& a, const Member& b);
 bool overlap(const Member& a, const Member& b);

@@ -3,7 +3,9 @@
 // of its writers has matched one reader per other role of the run that reads the topic, each reader one writer per
 // other role that writes it (discovery is asymmetric, and a volatile reader that matches late misses what came
 // before). A match counts only with the owner of the peer role in the run's roster (roster.hpp): a foreign reader or
-// a second claimant of a role makes nobody ready. The process's endpoints are checked against the table first: one the table does not give its role, or
+// a second claimant of a role makes nobody ready. Where the run's vehicles are known (RunShape::vehicles), the owners
+// matched must together serve every vehicle the process serves (plants that split the vehicles between them: each
+// autopilot waits for both). The process's endpoints are checked against the table first: one the table does not give its role, or
 // one the table gives that it lacks, is a mistake in the code or in the table, named at start-up.
 #include <string>
 #include <vector>
@@ -32,6 +34,7 @@ class Readiness {
   std::vector<Role> missing(const Need& n) const;
   std::vector<Need> needs_;
   const Roster& roster_;
+  std::vector<unsigned> vehicles_;  // the vehicles this process serves, that its peers must cover (empty: any owner)
 };
 
 }  // namespace landsim::dds

@@ -53,6 +53,8 @@ class Roster {
   void refused(const ParticipantId& id, std::string_view topic);
   // Whether participant `id` is the owner of `role` in this run (readiness matches owners only).
   bool owns(const ParticipantId& id, Role role) const;
+  // The owner's Member when participant `id` owns `role` (its vehicles: which of the role's vehicles it owns).
+  const Member* owning(const ParticipantId& id, Role role) const;
   std::optional<Member> owner(Role role) const;  // this process included
   bool i_am_duplicate() const { return duplicate_of_.has_value(); }
   // What happened since the last call.

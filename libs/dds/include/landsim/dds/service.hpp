@@ -43,7 +43,7 @@ class Service {
   // Waits until every matched reader has acknowledged the events written (a last event before the process leaves).
   bool events_acknowledged(std::chrono::milliseconds timeout) { return events_.acknowledged(timeout); }
   // Checks this process's endpoints against the run's topology (throws naming a mismatch), waits until they have
-  // matched their peers or the run stops, then publishes the "ready" event (text: the role). A service waits as
+  // matched their peers or the run stops, then publishes the "ready" event (text: the role, then its --vehicles if given: "plant 1,2"). A service waits as
   // long as it takes (one started by hand waits for the run); it says every 10 s what it is waiting for.
   void announce_ready(const Topology& run);
 

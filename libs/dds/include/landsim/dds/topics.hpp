@@ -33,6 +33,7 @@ LANDSIM_TOPIC(RunConfig, "landsim/run_config", "config");
 LANDSIM_TOPIC(Summary, "landsim/summary", "config");
 LANDSIM_TOPIC(OptimizationRequest, "landsim/optimization_request", "request");
 LANDSIM_TOPIC(OptimizationReply, "landsim/optimization_reply", "request");
+LANDSIM_TOPIC(ServiceLog, "landsim/service_log", "log");
 
 #undef LANDSIM_TOPIC
 

@@ -4,6 +4,7 @@
 // discovery servers (a primary and a backup, each on a host and port), the transport between hosts and the lease
 // after which a participant not heard from is gone. Everything is checked when the file is read, so that a bad file
 // is refused naming file, line and field before anything starts.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +15,13 @@ struct DeploymentHost {
   std::string name;     // a word: the --host of `landsim host`
   std::string address;  // IPv4, dotted: its services' UDP locators and interface
   std::vector<std::string> services;  // the services it runs (role names of the topology)
+  // The vehicles that a service serves here (its --vehicles), for a service split over hosts; absent: all of them.
+  std::map<std::string, std::vector<unsigned>> vehicles;
   int line = 0;         // in the deployment file
+
+  bool runs(const std::string& service) const;
+  // Whether the service runs here for this vehicle.
+  bool serves(const std::string& service, unsigned vehicle) const;
 };
 
 struct DiscoveryServer {
@@ -35,11 +42,20 @@ struct Deployment {
   int domain = 0;                     // the DDS domain of the deployment's runs (one run at a time)
 
   const DeploymentHost* host(const std::string& name) const;  // none for a name not in the file
-  const DeploymentHost* host_of(const std::string& service) const;  // the host that runs a service; none if none
+  const DeploymentHost* host_of(const std::string& service) const;  // the (first) host that runs a service; none if none
+  std::vector<const DeploymentHost*> hosts_of(const std::string& service) const;  // every host that runs it
+  // The host that runs the service for one of these vehicles (none given: for any); none if none.
+  const DeploymentHost* host_of(const std::string& service, const std::vector<unsigned>& vehicles) const;
 };
 
-// Reads and checks a deployment file. known_services: the services a host may name (the topology's role names,
-// given by the caller: this library knows no DDS). Throws InputError.
-Deployment load_deployment(const std::string& file, const std::vector<std::string>& known_services);
+// The services a host may name (the topology's role names, given by the caller: this library knows no DDS), and
+// those of them that serve each vehicle on its own and so may be split over hosts by vehicle (plant, autopilot,
+// pilot: their --vehicles).
+struct DeploymentServices {
+  std::vector<std::string> known, per_vehicle;
+};
+
+// Reads and checks a deployment file. Throws InputError.
+Deployment load_deployment(const std::string& file, const DeploymentServices& services);
 
 }  // namespace landsim::sim
