@@ -70,8 +70,9 @@ TEST(Secure, ThePermissionsAreTheTopologysTableSignedByTheCa) {
   EXPECT_EQ(writers["landsim/controls"], (std::set<std::string>{"autopilot", "pilot"}));
   EXPECT_EQ(writers["landsim/step_grant"], (std::set<std::string>{"orchestrator"}));
   EXPECT_EQ(writers["landsim/ship_state"], (std::set<std::string>{"ship"}));
+  EXPECT_EQ(writers["landsim/service_log"], (std::set<std::string>{"host"}));  // a run over hosts' landsim host
   for (const auto& [topic, ids] : writers) EXPECT_EQ(ids.count("consumer"), 0u) << topic;
-  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 11u);
+  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 12u);
 }
 
 TEST(Secure, AFolderWithoutTheCertificatesIsRefusedBeforeAnythingStarts) {
