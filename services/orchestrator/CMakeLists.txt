@@ -1,6 +1,14 @@
 # The run folder's files (manifest, summary, the summary table): `landsim` and the distributed runtime both write them.
-add_library(landsim_run_folder STATIC run_folder.cpp json_text.cpp)
-target_link_libraries(landsim_run_folder PUBLIC landsim_simulation)
+# manifest.json's commit from commit_header.cmake, run at every build; JSON by nlohmann-json (issue 16).
+set(commit_header ${CMAKE_BINARY_DIR}/generated/landsim_commit.h)
+add_custom_target(landsim_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${commit_header}
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/commit_header.cmake
+                  BYPRODUCTS ${commit_header} COMMENT "landsim_commit.h: the source tree's commit" VERBATIM)
+add_library(landsim_run_folder STATIC run_folder.cpp)
+add_dependencies(landsim_run_folder landsim_commit)
+target_include_directories(landsim_run_folder PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(landsim_run_folder PUBLIC landsim_simulation PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")
 
 # The distributed runtime (runtime_module.hpp): a module `landsim` loads on its first distributed command, so that its

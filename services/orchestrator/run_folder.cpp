@@ -6,8 +6,16 @@
 #include <regex>
 #include <sstream>
 
-#include "json_text.hpp"
+#include <fastrtps/config.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "landsim/core/units.hpp"
+#include "landsim_commit.h"
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/output_file.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
@@ -15,15 +23,50 @@
 
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;  // the keys in the order written
 
 namespace {
+
+// A file of the run folder from JSON: two-space indents, each byte that is not part of a well-formed UTF-8 sequence
+// replaced by U+FFFD (a scenario's names are for reading, not a round trip), NaN and infinities as null (JSON has
+// no such numbers: put() says why beside them).
+void write_json(const fs::path& file, const Json& j) {
+  sim::write_atomically(file.string(), j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+}
+
+// value at j[key]; a NaN or an infinity is null there, and j["not_finite"][key] says which it was.
+void put(Json& j, const std::string& key, double value) {
+  j[key] = value;
+  if (!std::isfinite(value)) j["not_finite"][key] = std::isnan(value) ? "NaN" : value > 0 ? "+infinity" : "-infinity";
+}
+
+// This process's command line (Linux: /proc/self/cmdline, its words NUL-separated).
+std::vector<std::string> command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> words;
+  for (std::string w; std::getline(in, w, '\0');) words.push_back(w);
+  return words;
+}
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "";
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
 
 // The files a run writes into its folder (docs/runtime.md "The run folder"); `csv`: one of the CSV files (the
 // in-process runner's vehicle_N.csv, the recorder's topics and vehicle_N.csv).
 bool run_file(const std::string& name, bool* csv) {
   static const std::regex tables(R"((vehicle_[0-9]+|vehicle_state|air_data|controls|vehicle_end|ship_state|events)\.csv)");
   static const std::regex others(
-      R"((manifest\.txt|summary\.json|scenario\.yaml|aircraft\.yaml)|\.(manifest\.txt|summary\.json)\.partial|)"
+      R"((manifest\.txt|manifest\.json|summary\.json|scenario\.yaml|aircraft\.yaml)|)"
+      R"(\.(manifest\.txt|manifest\.json|summary\.json)\.partial|)"
       R"((plant|atmosphere|ship|autopilot|pilot|recorder|trajopt)\.log)");
   *csv = std::regex_match(name, tables);
   return *csv || std::regex_match(name, others);
@@ -41,7 +84,7 @@ void prepare_run_folder(const std::string& dir, bool force, bool recorder_elsewh
     const std::string name = entry.path().filename().string();
     if (!entry.is_regular_file() || !run_file(name, &csv) || (csv && recorder_elsewhere)) continue;
     found.push_back(entry.path());
-    another_run = another_run || csv || name == "manifest.txt" || name == "summary.json";
+    another_run = another_run || csv || name == "manifest.txt" || name == "manifest.json" || name == "summary.json";
   }
   if (!another_run) return;
   std::sort(found.begin(), found.end());
@@ -69,6 +112,35 @@ void write_manifest(const std::string& dir, const sim::Scenario& s, const std::s
   for (const auto& l : lines) m << l << "\n";
   for (const auto& v : s.vehicles) m << "vehicle " << v.id << " " << v.name << " (" << v.configuration << ")\n";
   sim::write_atomically((fs::path(dir) / "manifest.txt").string(), m.str());
+
+  // The same for programs, with what a run's provenance needs besides (docs/runtime.md "The run folder").
+  Json j;
+  j["landsim"] = LANDSIM_VERSION;
+  j["commit"] = LANDSIM_COMMIT;
+  j["command_line"] = command_line();
+  j["fast_dds"] = FASTRTPS_VERSION_STR;
+  j["compiler"] = "gcc " __VERSION__;
+  j["host"] = host_name();
+  j["started_utc"] = utc_now();
+  j["scenario"] = s.file;
+  j["aircraft"] = {{"file", s.aircraft_file}, {"name", s.aircraft.name}};
+  j["frame_s"] = s.frame;
+  j["mode"] = mode;
+  Json seeds = Json::object();
+  if (const auto& turbulence = s.atmosphere.wind.turbulence()) seeds["turbulence"] = turbulence->seed();
+  j["seeds"] = seeds;
+  for (const auto& l : lines) {  // "domain 57": a key, then its value (a number where it is one)
+    const std::string two_words = "started elsewhere ";
+    const std::size_t space = l.rfind(two_words, 0) == 0 ? two_words.size() - 1 : l.find(' ');
+    std::string key = l.substr(0, space), value = space == std::string::npos ? "" : l.substr(space + 1);
+    std::replace(key.begin(), key.end(), ' ', '_');
+    const bool whole = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos && value.size() < 10;
+    j[key] = whole ? Json(std::stol(value)) : Json(value);
+  }
+  Json vehicles = Json::array();
+  for (const auto& v : s.vehicles) vehicles.push_back({{"id", v.id}, {"name", v.name}, {"configuration", v.configuration}});
+  j["vehicles"] = vehicles;
+  write_json(fs::path(dir) / "manifest.json", j);
 }
 
 ProcessUsage process_usage(const std::string& name, const struct rusage& u) {
@@ -79,51 +151,57 @@ ProcessUsage process_usage(const std::string& name, const struct rusage& u) {
 void write_summary(const std::string& dir, const sim::Scenario& s, const sim::RunResult& r, double wall_seconds,
                    const std::vector<ProcessUsage>& processes) {
   const double deg = units::kDeg;
-  const auto n = json_number;
   double sim_time = 0;
   for (const auto& v : r.vehicles) sim_time = std::max(sim_time, v.last.t);
-  std::ostringstream j;
-  j << "{\n  \"sim_time_s\": " << n(sim_time) << ",\n  \"wall_time_s\": " << n(wall_seconds) << ",\n"
-    << "  \"real_time_factor\": " << n(wall_seconds > 0 ? sim_time / wall_seconds : 0.0) << ",\n";
+  Json j;
+  put(j, "sim_time_s", sim_time);
+  put(j, "wall_time_s", wall_seconds);
+  put(j, "real_time_factor", wall_seconds > 0 ? sim_time / wall_seconds : 0.0);
   if (!processes.empty()) {
-    j << "  \"processes\": {";
-    for (std::size_t i = 0; i < processes.size(); ++i) {
-      const ProcessUsage& u = processes[i];
-      j << (i ? ", " : "") << json_string(u.name) << ": {\"cpu_s\": " << n(u.cpu_s)
-        << ", \"voluntary_switches\": " << u.voluntary_switches << ", \"involuntary_switches\": " << u.involuntary_switches
-        << "}";
-    }
-    j << "},\n";
+    Json p = Json::object();
+    for (const ProcessUsage& u : processes)
+      p[u.name] = {{"cpu_s", u.cpu_s}, {"voluntary_switches", u.voluntary_switches},
+                   {"involuntary_switches", u.involuntary_switches}};
+    j["processes"] = p;
   }
-  j << "  \"vehicles\": [";
-  for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
-    const auto& v = r.vehicles[i];
+  Json vehicles = Json::array();
+  for (const auto& v : r.vehicles) {
     const auto& x = v.last.x;
-    j << (i ? "," : "") << "\n    {\"id\": " << v.vehicle << ", \"name\": " << json_string(s.vehicle(v.vehicle).name)
-      << ", \"end\": " << json_string(std::string(sim::end_reason_name(v.reason))) << ", \"message\": " << json_string(v.message)
-      << ",\n     \"t_s\": " << n(v.last.t) << ", \"x_m\": " << n(x[kXg]) << ", \"height_m\": " << n(x[kYg])
-      << ", \"z_m\": " << n(x[kZg]) << ", \"sink_rate_mps\": " << n(-v.last.climb_rate)
-      << ", \"airspeed_mps\": " << n(v.last.airspeed) << ",\n     \"alpha_deg\": " << n(v.last.alpha / deg)
-      << ", \"pitch_deg\": " << n(x[kTheta] / deg) << ", \"bank_deg\": " << n(x[kGamma] / deg)
-      << ", \"heading_deg\": " << n(x[kPsi] / deg);
+    Json o;
+    o["id"] = v.vehicle;
+    o["name"] = s.vehicle(v.vehicle).name;
+    o["end"] = std::string(sim::end_reason_name(v.reason));
+    o["message"] = v.message;
+    put(o, "t_s", v.last.t);
+    put(o, "x_m", x[kXg]);
+    put(o, "height_m", x[kYg]);
+    put(o, "z_m", x[kZg]);
+    put(o, "sink_rate_mps", -v.last.climb_rate);
+    put(o, "airspeed_mps", v.last.airspeed);
+    put(o, "alpha_deg", v.last.alpha / deg);
+    put(o, "pitch_deg", x[kTheta] / deg);
+    put(o, "bank_deg", x[kGamma] / deg);
+    put(o, "heading_deg", x[kPsi] / deg);
     const sim::ApproachSummary& a = v.approach;  // SPEC §15 over the approach, in the landing's axes
-    j << ",\n     \"approach\": {\"peak_load_factor\": " << n(a.peak_load_factor)
-      << ", \"max_glideslope_deviation_m\": " << n(a.max_glideslope_deviation)
-      << ", \"max_lateral_deviation_m\": " << n(a.max_lateral_deviation)
-      << ", \"bank_limit_exceedances\": " << a.bank_limit_exceedances << "}";
+    Json approach;
+    put(approach, "peak_load_factor", a.peak_load_factor);
+    put(approach, "max_glideslope_deviation_m", a.max_glideslope_deviation);
+    put(approach, "max_lateral_deviation_m", a.max_lateral_deviation);
+    approach["bank_limit_exceedances"] = a.bank_limit_exceedances;
+    o["approach"] = approach;
     if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15, in the runway's or the moving deck's axes
       const auto t = sim::evaluate_touchdown(v.landing, s.tolerances);
-      j << ",\n     \"landed_on\": \"" << (s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway")
-        << "\", \"past_threshold_m\": " << n(t.past_threshold) << ", \"lateral_m\": " << n(t.lateral)
-        << ", \"heading_error_deg\": " << n(t.heading_error / deg) << ", \"within_tolerances\": "
-        << (t.within_tolerances() ? "true" : "false") << ", \"violations\": [";
-      for (std::size_t k = 0; k < t.violations.size(); ++k) j << (k ? ", " : "") << json_string(t.violations[k]);
-      j << "]";
+      o["landed_on"] = s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway";
+      put(o, "past_threshold_m", t.past_threshold);
+      put(o, "lateral_m", t.lateral);
+      put(o, "heading_error_deg", t.heading_error / deg);
+      o["within_tolerances"] = t.within_tolerances();
+      o["violations"] = t.violations;
     }
-    j << "}";
+    vehicles.push_back(o);
   }
-  j << "\n  ]\n}\n";
-  sim::write_atomically((fs::path(dir) / "summary.json").string(), j.str());  // the run's last file
+  j["vehicles"] = vehicles;
+  write_json(fs::path(dir) / "summary.json", j);  // the run's last file
 }
 
 std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {

@@ -7,7 +7,7 @@ function(landsim_integration_test name)
     set(arg_TIMEOUT 300)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE landsim_sim GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE landsim_sim nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              LANDSIM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(${name} landsim landsim-atmosphere landsim-plant landsim-autopilot landsim-pilot landsim-recorder

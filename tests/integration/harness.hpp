@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -40,6 +41,24 @@ inline std::string read_file(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A run folder's JSON file (summary.json, manifest.json) parsed; null, and a test failure, if it is not JSON.
+inline nlohmann::json read_json(const std::string& path) {
+  try {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    ADD_FAILURE() << path << ": " << e.what();
+    return nullptr;
+  }
+}
+
+// How many of a summary's vehicles landed on `what` ("deck", "runway") within the tolerances.
+inline int landed_within_tolerances(const nlohmann::json& summary, const std::string& what) {
+  int n = 0;
+  for (const auto& v : summary["vehicles"]) n += v.value("landed_on", "") == what && v.value("within_tolerances", false);
+  return n;
 }
 
 // A copy of deploy/scenarios/<name> in dir (its aircraft found from there), ended at `seconds` when given; its path,

@@ -141,19 +141,13 @@ TEST(Distributed, AShipLandingGivesTheInProcessHistoriesAndLandsOnTheDeck) {
     const std::string name = "/vehicle_" + std::to_string(v) + ".csv";
     EXPECT_TRUE(read_file(dir + "/distributed" + name) == read_file(dir + "/in-process" + name)) << name;
   }
-  const std::string summary = read_file(dir + "/distributed/summary.json");
+  const nlohmann::json summary = read_json(dir + "/distributed/summary.json"),
+                       in_process = read_json(dir + "/in-process/summary.json");
   // SPEC §15 over the approach: the recorder's monitor sees what the in-process runner's does.
-  const auto approach_lines = [](const std::string& text) {
-    std::string a;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);)
-      if (l.find("\"approach\"") != std::string::npos) a += l + "\n";
-    return a;
-  };
-  EXPECT_EQ(count(summary, "\"approach\""), 3u) << summary;
-  EXPECT_EQ(approach_lines(summary), approach_lines(read_file(dir + "/in-process/summary.json")));
-  EXPECT_EQ(count(summary, "\"landed_on\": \"deck\""), 3u) << summary;
-  EXPECT_EQ(count(summary, "\"within_tolerances\": true"), 3u) << summary;
+  ASSERT_EQ(summary["vehicles"].size(), 3u) << summary.dump(2);
+  for (std::size_t v = 0; v < 3; ++v)
+    EXPECT_EQ(summary["vehicles"][v]["approach"], in_process["vehicles"][v]["approach"]) << "vehicle " << v + 1;
+  EXPECT_EQ(landed_within_tolerances(summary, "deck"), 3) << summary.dump(2);
   // Each autoland starts on the line: its first mode change is the hand-over from the ship approach.
   EXPECT_EQ(count(read_file(dir + "/distributed/events.csv"), "vectoring -> localizer_capture"), 3u);
 }

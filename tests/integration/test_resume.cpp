@@ -21,14 +21,11 @@ std::vector<std::string> sorted_lines(const std::string& path) {
   return l;
 }
 
-// The lines of summary.json but the wall time's and the processes' use of the machine.
-std::string summary_figures(const std::string& dir) {
-  std::string out;
-  for (const auto& l : lines(dir + "/summary.json"))
-    if (l.find("wall_time_s") == std::string::npos && l.find("real_time_factor") == std::string::npos &&
-        l.find("\"processes\"") == std::string::npos)
-      out += l + "\n";
-  return out;
+// summary.json but the wall time's and the processes' use of the machine.
+nlohmann::json summary_figures(const std::string& dir) {
+  nlohmann::json j = read_json(dir + "/summary.json");
+  for (const char* key : {"wall_time_s", "real_time_factor", "processes"}) j.erase(key);
+  return j;
 }
 
 // The events of the flight (mode changes, takeovers, divergences, gaps), in any order.

@@ -136,7 +136,7 @@ TEST(RunFolder, AFolderHoldingAnotherRunIsRefusedBeforeAnythingStartsUnlessForce
     std::vector<std::string> argv{bin("landsim"), "run", file, "--out", out_dir, "--quiet"};
     if (in_process) argv.push_back("--in-process");
     EXPECT_EQ(run(argv, &out, dir), 2) << out;
-    EXPECT_NE(out.find("the run folder '" + out_dir + "' holds another run (aircraft.yaml, manifest.txt"),
+    EXPECT_NE(out.find("the run folder '" + out_dir + "' holds another run (aircraft.yaml, manifest.json, manifest.txt"),
               std::string::npos)
         << out;
     EXPECT_NE(out.find("--force"), std::string::npos) << out;
@@ -167,7 +167,7 @@ TEST(RunFolder, SummaryJsonIsValidWhateverTheNames) {
   const std::string odd = renamed("odd", R"("say \"hi\", back\\slash")", "Ä ϑ γ → landing, \"quoted\"");
   ASSERT_EQ(run({bin("landsim"), "run", "--in-process", odd, "--out", dir + "/odd"}, &out, dir), 0) << out;
   EXPECT_TRUE(strict_json(dir + "/odd/summary.json")) << read_file(dir + "/odd/summary.json");
-  EXPECT_NE(read_file(dir + "/odd/summary.json").find(R"("name": "say \"hi\", back\\slash")"), std::string::npos);
+  EXPECT_EQ(read_json(dir + "/odd/summary.json")["vehicles"][0]["name"], R"(say "hi", back\slash)") << "YAML's escapes";
   const std::string bytes = renamed("bytes", R"("tab\t bell\a")", "not UTF-8 \xFF\xC3 end");
   const int code = run({bin("landsim"), "run", "--in-process", bytes, "--out", dir + "/bytes"}, &out, dir);
   if (code == 2) {
@@ -177,6 +177,33 @@ TEST(RunFolder, SummaryJsonIsValidWhateverTheNames) {
     ASSERT_EQ(code, 0) << out;
     EXPECT_TRUE(strict_json(dir + "/bytes/summary.json")) << read_file(dir + "/bytes/summary.json");
   }
+}
+
+TEST(RunFolder, ASummaryWithAQuotedNameAndADivergedVehicleIsJson) {
+  // h1_seed_elevator.yaml's vehicle twice, the first named `a "quoted", name`: both leave the data (α past 15°)
+  // after 16 s, and end diverged.
+  const std::string dir = temp_dir();
+  const std::string text = read_file(scenario_copy(dir, "h1_seed_elevator.yaml"));
+  const std::size_t initial = text.find("initial:"), end = text.find("end:");
+  std::string block;
+  std::istringstream in(text.substr(initial, end - initial));
+  for (std::string l; std::getline(in, l);) block += "    " + l + "\n";
+  std::string two = text.substr(0, text.find("configuration:")) + "frame: 0.01 s\nvehicles:\n";
+  for (const char* name : {R"('a "quoted", name')", "the seed's elevator"})
+    two += std::string("  - name: ") + name + "\n    configuration: approach_flaps20\n" + block;
+  two += text.substr(end);
+  std::ofstream(dir + "/two.yaml") << two;
+  std::string out;
+  EXPECT_EQ(run({bin("landsim"), "run", "--in-process", dir + "/two.yaml", "--out", dir + "/run"}, &out, dir), 3) << out;
+  EXPECT_TRUE(strict_json(dir + "/run/summary.json")) << read_file(dir + "/run/summary.json");
+  const nlohmann::json summary = read_json(dir + "/run/summary.json");
+  ASSERT_EQ(summary["vehicles"].size(), 2u) << two;
+  EXPECT_EQ(summary["vehicles"][0]["name"], "a \"quoted\", name");
+  for (const auto& v : summary["vehicles"]) {
+    EXPECT_EQ(v["end"], "diverged");
+    EXPECT_NE(v["message"].get<std::string>().find("angle of attack"), std::string::npos) << v.dump();
+  }
+  EXPECT_EQ(read_json(dir + "/run/manifest.json")["vehicles"][0]["name"], "a \"quoted\", name");
 }
 
 }  // namespace

@@ -61,9 +61,8 @@ TEST(Swap, TheShipStartedByHandIsTheShipTheAircraftLandOn) {
   const std::string moved = edited_copy("ship_landing.yaml", dir, "ship_moved.yaml",
                                         {{"course: 0 deg", "course: 25 deg"}, {"speed: 12 m/s", "speed: 14 m/s"}, longer});
   expect_the_flight_follows_the_replacement(file, moved, "ship", 3, dir);
-  const std::string summary = read_file(dir + "/distributed/summary.json");
-  EXPECT_EQ(count(summary, "\"landed_on\": \"deck\""), 3u) << summary;
-  EXPECT_EQ(count(summary, "\"within_tolerances\": true"), 3u) << summary;
+  const nlohmann::json summary = read_json(dir + "/distributed/summary.json");
+  EXPECT_EQ(landed_within_tolerances(summary, "deck"), 3) << summary.dump(2);
 }
 
 TEST(Swap, TheAtmosphereStartedByHandIsTheAirTheAircraftFly) {

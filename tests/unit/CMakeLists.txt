@@ -66,15 +66,16 @@ landsim_library_test(test_trajopt_checks landsim_trajopt_checks services/test_re
 add_executable(test_messages services/test_messages.cpp)
 target_link_libraries(test_messages PRIVATE landsim_service_common GTest::gtest_main)
 gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
-# services/orchestrator/json_text.hpp: summary.json's strings and numbers (the orchestrator is a program, no library).
-add_executable(test_json_text services/test_json_text.cpp ${PROJECT_SOURCE_DIR}/services/orchestrator/json_text.cpp)
-target_include_directories(test_json_text PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)
-target_link_libraries(test_json_text PRIVATE GTest::gtest_main)
-gtest_discover_tests(test_json_text DISCOVERY_TIMEOUT 60)
 # deploy/report/campaign_report.py (campaign design "Report"): a synthetic campaign.db of the design's schema gives
 # report.html and its PNGs; a bad folder is refused. Debian's Python, with python3-matplotlib (deploy/install-deps).
 add_test(NAME CampaignReport COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_campaign_report.py)
 set_tests_properties(CampaignReport PROPERTIES TIMEOUT 300)
+# services/orchestrator/run_folder.hpp: summary.json and manifest.json by nlohmann-json (issue 16).
+add_executable(test_run_folder_json services/test_run_folder_json.cpp)
+target_include_directories(test_run_folder_json PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)
+target_link_libraries(test_run_folder_json PRIVATE landsim_run_folder nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_run_folder_json PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_run_folder_json DISCOVERY_TIMEOUT 60)
 # services/orchestrator/campaign_slurm.hpp: the sbatch scripts of `landsim campaign --slurm`, submitted to a fake sbatch.
 add_executable(test_campaign_slurm_scripts services/test_campaign_slurm.cpp
                                            ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign_slurm.cpp)

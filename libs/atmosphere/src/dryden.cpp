@@ -51,7 +51,8 @@ DrydenScales dryden_scales(double height, double wind_at_20ft) {
   return s;
 }
 
-DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int mode_count) : wind_at_20ft_(wind_at_20ft) {
+DrydenField::DrydenField(std::uint64_t seed, double wind_at_20ft, int mode_count)
+    : seed_(seed), wind_at_20ft_(wind_at_20ft) {
   std::mt19937_64 rng(seed);
   // Padded to whole blocks of unit() with modes of no amplitude, which add exactly nothing.
   const int rows = (mode_count + modes::kBlock - 1) / modes::kBlock * modes::kBlock;

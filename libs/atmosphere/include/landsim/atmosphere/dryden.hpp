@@ -31,6 +31,7 @@ DrydenScales dryden_scales(double height, double wind_at_20ft);
 class DrydenField {
  public:
   DrydenField(std::uint64_t seed, double wind_at_20ft, int mode_count = 256);
+  std::uint64_t seed() const { return seed_; }  // the field's: a run's manifest names it
 
   // Gust velocity (runway axes X, Y up, Z) at a position (runway axes, m) that the mean-wind advection has
   // already been taken out of (see WindField).
@@ -49,6 +50,7 @@ class DrydenField {
   // at() takes the horizontal components at p/L_u and the vertical one at p/L_w: each sum only those it needs.
   static const modes::Sums& sums();
   modes::Table table() const;
+  std::uint64_t seed_;
   double wind_at_20ft_;
   // One row per Fourier mode: wavevector k (units of 1/L), amplitude ⟂ k, phase; each component's column
   // contiguous, so a component of every mode is one vector operation.

@@ -19,6 +19,7 @@ class WindField {
 
   // Wind velocity, runway axes (X, Y up, Z), m/s, at a position (runway axes, m) and time (s).
   Eigen::Vector3d at(const Eigen::Vector3d& position, double t) const;
+  const std::optional<DrydenField>& turbulence() const { return turbulence_; }
 
  private:
   MeanWind mean_;
