@@ -30,6 +30,7 @@ target_link_libraries(landsim PRIVATE landsim_run_folder landsim_sim landsim_cam
                                       spdlog::spdlog ${CMAKE_DL_LIBS})
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}"
                                    LANDSIM_REPORT_SCRIPT="${CMAKE_SOURCE_DIR}/deploy/report/campaign_report.py")
-add_dependencies(landsim landsim_runtime)  # building `landsim` builds what it loads
+add_dependencies(landsim landsim_runtime landsim_commit)  # building `landsim` builds what it loads; --version
+target_include_directories(landsim PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # `landsim campaign --slurm` (docs/campaigns.md "On Slurm"): the sbatch scripts and their submission.
 target_sources(landsim PRIVATE campaign_slurm.cpp)

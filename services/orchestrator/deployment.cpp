@@ -106,7 +106,7 @@ int start_discovery_servers(const sim::Deployment& d, const sim::DeploymentHost&
     children.spawn(name, "/usr/bin/fast-discovery-server",
                    {"-i", std::to_string(s->id), "-l", s->address, "-p", std::to_string(s->port)},
                    log_folder + "/" + name + ".log");
-    std::cout << "landsim: host " << h.name << ": " << (s->id == 0 ? "primary" : "backup") << " discovery server on "
+    std::cerr << "landsim: host " << h.name << ": " << (s->id == 0 ? "primary" : "backup") << " discovery server on "
               << s->address << ":" << s->port << " (" << log_folder << "/" << name << ".log)" << std::endl;
     ++started;
   }

@@ -150,7 +150,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
     }
   };
 
-  std::cout << "landsim: run " << s.file << " on DDS domain " << domain << ": starting " << names(services, false)
+  std::cerr << "landsim: run " << s.file << " on DDS domain " << domain << ": starting " << names(services, false)
             << std::endl;
   // With a --domain of one's own choosing, another run may hold it: a moment for discovery before anything starts.
   if (o.domain >= 0) {
@@ -165,7 +165,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   Processes children;
   for (const Launch& l : services)
     if (l.elsewhere)
-      std::cout << "landsim: waiting " << o.connect_timeout << " s for the '" << l.name() << "' (" << option
+      std::cerr << "landsim: waiting " << o.connect_timeout << " s for the '" << l.name() << "' (" << option
                 << "); start one with:\n  " << l.command_line() << std::endl;
     else
       children.spawn(l.name(), l.program, l.args, o.out + "/" + l.name() + ".log");

@@ -69,13 +69,13 @@ int host(const HostOptions& o) {
     children.spawn(l.name(), l.program, l.args, logs + "/" + l.name() + ".log");
     service_pids.push_back(children.children().back().pid);
     forwarder->watch(l.name(), logs + "/" + l.name() + ".log");
-    std::cout << "landsim: host " << me.name << ": " << l.command_line() << std::endl;
+    std::cerr << "landsim: host " << me.name << ": " << l.command_line() << std::endl;
   }
   if (!servers && services.empty()) {
-    std::cout << "landsim: host " << me.name << ": nothing to run here (no discovery server, no --scenario)" << std::endl;
+    std::cerr << "landsim: host " << me.name << ": nothing to run here (no discovery server, no --scenario)" << std::endl;
     return 0;
   }
-  std::cout << "landsim: host " << me.name << ": up" << (services.empty() ? " until stopped (SIGTERM)" : "")
+  std::cerr << "landsim: host " << me.name << ": up" << (services.empty() ? " until stopped (SIGTERM)" : "")
             << std::endl;
   std::size_t ended = 0;
   std::string failed;

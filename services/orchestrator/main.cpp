@@ -1,6 +1,8 @@
 // landsim: the command a user types (DESIGN "Commands"): `run` (distributed over DDS by default, or
 // --in-process), `validate`, `trim`, `optimize` (one trajopt request).
 #include <CLI/CLI.hpp>
+#include <spdlog/cfg/env.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -28,6 +30,7 @@
 #include "run_folder.hpp"
 #include "runtime_module.hpp"
 #include "usage_error.hpp"
+#include "landsim_commit.h"
 
 namespace {
 
@@ -106,6 +109,15 @@ int trim_report(const std::string& aircraft_file, const std::string& config, dou
 int main(int argc, char** argv) {
   CLI::App app{"landsim: approach and landing simulation (SPEC.md, DESIGN.md)"};
   app.require_subcommand(1);
+  app.fallthrough();  // --log-level also after the command's own options
+  app.set_version_flag("--version", "landsim " LANDSIM_VERSION " (" LANDSIM_COMMIT ")");
+  // Results on stdout, logs (progress, warnings) on stderr; SPDLOG_LEVEL or --log-level, which the services inherit.
+  spdlog::set_default_logger(spdlog::stderr_color_st("landsim"));
+  spdlog::cfg::load_env_levels();
+  std::string log_level;
+  app.add_option("--log-level", log_level, "what is logged: trace, debug, info (default), warn, error, off; also "
+                                           "SPDLOG_LEVEL; the services started inherit it")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   std::string file, out, aircraft, config = "approach_flaps20";
   double airspeed = 85.07, path = 0, height = 0;
 
@@ -151,33 +163,43 @@ int main(int argc, char** argv) {
   takeover_cmd->add_option("--window", window, "seconds after the takeover over which the transient is measured");
   bool in_process = false;
   orchestrator::DistributedOptions dist;
-  run_cmd->add_flag("--in-process", in_process, "run every model in this process (no DDS)");
-  run_cmd->add_option("--realtime", dist.realtime, "pace the run at this multiple of real time (0: as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
-  run_cmd->add_option("--window", dist.window, "lockstep window W, frames")->check(CLI::Range(1, 10000));
-  run_cmd->add_flag("--attach", dist.attach, "spawn no service: attach to ones started on --domain (--without all)");
-  run_cmd->add_option("--without", dist.without, "services started elsewhere, comma-separated: wait for them")
-      ->delimiter(',');
-  run_cmd->add_option("--connect-timeout", dist.connect_timeout, "s to wait for the services started elsewhere")
-      ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
-  run_cmd->add_option("--deployment", dist.deployment,
-                      "a run over hosts: this is the file's orchestrator host; the others run `landsim host` "
-                      "(docs/deployment.md)")
-      ->check(CLI::ExistingFile);
+  auto* in_process_opt = run_cmd->add_flag("--in-process", in_process, "run every model in this process (no DDS)");
+  // The options of a distributed run: an in-process run has no processes to pace, attach, place or restart.
+  std::vector<CLI::Option*> distributed_only{
+      run_cmd->add_option("--realtime", dist.realtime, "pace the run at this multiple of real time (0: as fast as possible)")
+          ->check(CLI::NonNegativeNumber),
+      run_cmd->add_option("--window", dist.window, "lockstep window W, frames")->check(CLI::Range(1, 10000))};
+  auto* attach = run_cmd->add_flag("--attach", dist.attach, "spawn no service: attach to ones started on --domain (--without all)");
+  auto* without = run_cmd->add_option("--without", dist.without, "services started elsewhere, comma-separated: wait for them")
+                      ->delimiter(',');
+  distributed_only.push_back(
+      run_cmd->add_option("--connect-timeout", dist.connect_timeout, "s to wait for the services started elsewhere")
+          ->check(CLI::PositiveNumber));
+  auto* domain = run_cmd->add_option("--domain", dist.domain, "DDS domain id (default: a free one)")->check(CLI::Range(0, 232));
+  auto* deployment = run_cmd->add_option("--deployment", dist.deployment,
+                                         "a run over hosts: this is the file's orchestrator host; the others run "
+                                         "`landsim host` (docs/deployment.md)")
+                         ->check(CLI::ExistingFile);
   run_cmd->add_flag("--quiet", dist.quiet, "no progress lines");
-  run_cmd->add_option("--checkpoint-every", dist.checkpoint_every,
-                      "write every service's state each T s of simulated time (landsim resume)")
-      ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--restart-failed", dist.restart_failed,
-                      "restart every service from the last checkpoint when one dies, at most N times")
-      ->check(CLI::NonNegativeNumber);
+  distributed_only.push_back(run_cmd->add_option("--checkpoint-every", dist.checkpoint_every,
+                                                 "write every service's state each T s of simulated time (landsim resume)")
+                                 ->check(CLI::PositiveNumber));
+  auto* restart = run_cmd->add_option("--restart-failed", dist.restart_failed,
+                                      "restart every service from the last checkpoint when one dies, at most N times")
+                      ->check(CLI::NonNegativeNumber);
   orchestrator::ResumeOptions resume_options;
   auto* resume_cmd = orchestrator::add_resume_command(app, resume_options);
-  run_cmd->add_option("--secure", dist.secure,
-                      "DDS Security: every participant with its role's certificate of this folder, made by "
-                      "deploy/make-certificates (docs/security.md)")
-      ->check(CLI::ExistingDirectory);
+  auto* secure = run_cmd->add_option("--secure", dist.secure,
+                                     "DDS Security: every participant with its role's certificate of this folder, made "
+                                     "by deploy/make-certificates (docs/security.md)")
+                     ->check(CLI::ExistingDirectory);
+  distributed_only.insert(distributed_only.end(), {attach, without, domain, deployment, restart, secure});
+  for (CLI::Option* o : distributed_only) o->excludes(in_process_opt);
+  attach->needs(domain);
+  // A deployment places every service itself (and its hosts' services run without DDS Security: docs/deployment.md).
+  for (CLI::Option* o : {attach, without, secure}) deployment->excludes(o);
+  // --restart-failed restarts the services it started.
+  for (CLI::Option* o : {attach, without, deployment}) restart->excludes(o);
   orchestrator::OptimizeOptions optimize_options;
   auto* optimize_cmd = orchestrator::add_optimize_command(app, optimize_options);
   orchestrator::CampaignOptions campaign_options;
@@ -186,28 +208,15 @@ int main(int argc, char** argv) {
   auto* permissions_cmd = orchestrator::add_security_permissions_command(app, permissions_options);
   orchestrator::HostOptions host_options;
   auto* host_cmd = orchestrator::add_host_command(app, host_options);
-  CLI11_PARSE(app, argc, argv);
-  if (dist.attach && dist.domain < 0) {
-    std::cerr << "landsim: --attach needs --domain\n";
-    return 2;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints the message (or the help, or the version)
+    return code == 0 ? 0 : 2;      // a bad command line is bad input
   }
-  if (in_process && dist.checkpoint_every > 0) {
-    std::cerr << "landsim: --checkpoint-every is for distributed runs (an in-process run is one process: run it again)\n";
-    return 2;
-  }
-  if (!dist.deployment.empty() && (dist.attach || !dist.without.empty() || in_process)) {
-    std::cerr << "landsim: --deployment places every service: not with --attach, --without or --in-process\n";
-    return 2;
-  }
-  if (!dist.deployment.empty() && !dist.secure.empty()) {
-    std::cerr << "landsim: --secure over hosts is not built: `landsim host` starts its services without DDS Security "
-                 "(docs/deployment.md)\n";
-    return 2;
-  }
-  if (dist.restart_failed > 0 && (dist.attach || !dist.without.empty() || in_process || !dist.deployment.empty())) {
-    std::cerr << "landsim: --restart-failed restarts the services it started: not with --attach, --without, "
-                 "--deployment or --in-process\n";
-    return 2;
+  if (!log_level.empty()) {
+    spdlog::set_level(spdlog::level::from_str(log_level));
+    setenv("SPDLOG_LEVEL", log_level.c_str(), 1);
   }
 
   try {

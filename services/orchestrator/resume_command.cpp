@@ -77,7 +77,7 @@ int resume(const ResumeOptions& r) {
   const sim::Scenario s = sim::load_scenario(scenario);
   o.resume_from = last_complete_checkpoint(r.run);
   prepare_resume(r.run, o.resume_from);
-  std::cout << "landsim: resuming " << r.run << " from "
+  std::cerr << "landsim: resuming " << r.run << " from "
             << (o.resume_from > 0 ? "checkpoint " + std::to_string(o.resume_from) : std::string("the start")) << std::endl;
   return run_distributed(s, o);
 }

@@ -107,4 +107,34 @@ TEST(OptimizeRefusesRepeatedParameters, OnTheCommandLineAndInTheFile) {
   EXPECT_NE(out.find(file + ":3: 'z0' given twice"), std::string::npos) << out;
 }
 
+// Issue 16's CLI hygiene: options that make no sense together are refused (exit 2, before anything starts) instead
+// of being ignored; --version; results on stdout and logs on stderr, their level from --log-level.
+TEST(CommandLine, OptionsOfADistributedRunAreRefusedInProcessAndVersionAndLogLevelWork) {
+  const std::string dir = harness::temp_dir();
+  const std::string file = harness::scenario_copy(dir, "elevator_step.yaml", 3);
+  std::string out;
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--realtime", "2"}, {"--window", "5"},
+                                                {"--attach", "--domain", "12"}, {"--domain", "12"},
+                                                {"--checkpoint-every", "1"}, {"--without", "ship"}}) {
+    std::vector<std::string> argv{harness::bin("landsim"), "run", file, "--in-process", "--out", dir + "/run"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    EXPECT_EQ(harness::run(argv, &out, dir), 2) << extra.front() << ": " << out;
+    EXPECT_NE(out.find("--in-process excludes " + extra.front()), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/run"));
+  EXPECT_EQ(harness::run({harness::bin("landsim"), "run", file, "--attach"}, &out, dir), 2) << out;
+  EXPECT_NE(out.find("--attach requires --domain"), std::string::npos) << out;
+  EXPECT_EQ(harness::run({harness::bin("landsim"), "--version"}, &out, dir), 0) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("^landsim [0-9]+\\.[0-9]+\\.[0-9]+ \\([0-9a-f]{12}(-dirty)?\\)"))) << out;
+  // The summary table on stdout, the progress lines on stderr; none of them at --log-level warn.
+  const std::string run = harness::bin("landsim") + " run " + file + " --in-process --out " + dir + "/r";
+  EXPECT_EQ(harness::run({"/bin/sh", "-c", run + "1 2> /dev/null"}, &out, dir), 0) << out;
+  EXPECT_NE(out.find("vehicle"), std::string::npos) << out;
+  EXPECT_EQ(out.find("t = "), std::string::npos) << out;
+  EXPECT_EQ(harness::run({"/bin/sh", "-c", run + "2 > /dev/null"}, &out, dir), 0) << out;
+  EXPECT_NE(out.find("t = "), std::string::npos) << out;
+  EXPECT_EQ(harness::run({"/bin/sh", "-c", run + "3 --log-level warn > /dev/null"}, &out, dir), 0) << out;
+  EXPECT_EQ(out.find("t = "), std::string::npos) << out;
+}
+
 }  // namespace

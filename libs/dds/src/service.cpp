@@ -1,6 +1,7 @@
 #include "landsim/dds/service.hpp"
 
 #include <CLI/CLI.hpp>
+#include <spdlog/cfg/env.h>
 
 #include <iostream>
 
@@ -9,6 +10,7 @@
 namespace landsim::dds {
 
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role) {
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL, which `landsim run --log-level` sets for the services it starts
   ServiceOptions o;
   o.name = role;
   o.role = role_named(role).value();

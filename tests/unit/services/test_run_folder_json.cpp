@@ -2,6 +2,7 @@
 // valid JSON whatever the names hold, a NaN or an infinity as null with the reason beside, and the provenance of
 // the run in the manifest.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -28,7 +29,9 @@ bool strict_json(const std::string& file) {
 }
 
 struct RunFolderJson : testing::Test {
-  std::string dir = testing::TempDir() + "/landsim-run-folder-json";
+  // Each test its own folder: ctest runs them side by side.
+  std::string dir = testing::TempDir() + "/landsim-run-folder-json-" +
+                    testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + std::to_string(getpid());
   landsim::sim::Scenario s = landsim::sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/shared_world.yaml");
   void SetUp() override {
     std::filesystem::remove_all(dir);
