@@ -118,6 +118,18 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
+    <!-- `landsim echo` (docs/topic-contract.md "Watching a run"): best effort, volatile, the last 256 samples of an
+         instance: no writer waits for it, so a consumer that stalls never slows or stops the run. -->
+    <data_reader profile_name="echo">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
     <!-- Requests to the trajectory optimizer and its replies (docs/trajopt.md): reliable, volatile (a request is for
          the service running now), unkeyed (the request id is a field: docs/trajopt.md); keep-last 256 holds
          the replies of many requests in flight (progress ones included) until the readers take them. -->

@@ -208,6 +208,8 @@ int main(int argc, char** argv) {
   auto* permissions_cmd = orchestrator::add_security_permissions_command(app, permissions_options);
   orchestrator::HostOptions host_options;
   auto* host_cmd = orchestrator::add_host_command(app, host_options);
+  orchestrator::EchoOptions echo_options;
+  auto* echo_cmd = orchestrator::add_echo_command(app, echo_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -251,6 +253,7 @@ int main(int argc, char** argv) {
     if (*resume_cmd) return orchestrator::runtime().resume(resume_options);
     if (*permissions_cmd) return orchestrator::runtime().security_permissions(permissions_options);
     if (*host_cmd) return orchestrator::runtime().host(host_options);
+    if (*echo_cmd) return orchestrator::runtime().echo(echo_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -1,5 +1,6 @@
 // The command lines of the commands whose work is in the distributed runtime's module (runtime_module.hpp):
 // `landsim` parses them without loading DDS.
+#include "echo_command.hpp"
 #include "host_command.hpp"
 #include "optimize_command.hpp"
 #include "resume_command.hpp"
@@ -42,6 +43,19 @@ CLI::App* add_security_permissions_command(CLI::App& app, SecurityPermissionsOpt
   cmd->add_option("--subject", o.subject, "the subject of the identity's certificate, RFC 2253 (CN=landsim-plant)");
   cmd->add_option("--not-before", o.not_before, "valid from, UTC (2026-12-16T17:00:00)");
   cmd->add_option("--not-after", o.not_after, "valid until, UTC");
+  return cmd;
+}
+
+CLI::App* add_echo_command(CLI::App& app, EchoOptions& o) {
+  auto* cmd = app.add_subcommand("echo", "print a live run's samples of a topic as JSON lines, never slowing the run "
+                                         "(docs/topic-contract.md)");
+  cmd->add_option("topic", o.topic, "vehicle_state, air_data, controls, vehicle_end, ship_state, event, step_grant, "
+                                    "run_config, summary, service_log")
+      ->required();
+  cmd->add_option("--domain", o.domain, "the run's DDS domain id (landsim run --domain)")->required()->check(CLI::Range(0, 232));
+  cmd->add_option("--vehicle", o.vehicle, "this vehicle's samples only")->check(CLI::PositiveNumber);
+  cmd->add_option("--every", o.every, "every K-th sample")->check(CLI::PositiveNumber);
+  cmd->add_option("--count", o.count, "stop after this many lines")->check(CLI::NonNegativeNumber);
   return cmd;
 }
 

@@ -4,6 +4,7 @@
 // whose loading — some 560 page faults of ~35 µs each on these machines — was a quarter of a 150 s in-process run
 // (docs/runtime.md "In one process"). The module is build/bin/landsim-runtime.so, beside the executable.
 #include "distributed.hpp"
+#include "echo_command.hpp"
 #include "host_command.hpp"
 #include "optimize_command.hpp"
 #include "resume_command.hpp"
@@ -18,6 +19,7 @@ struct RuntimeModule {
   int (*optimize)(const OptimizeOptions& o);
   int (*security_permissions)(const SecurityPermissionsOptions& o);
   int (*host)(const HostOptions& o);
+  int (*echo)(const EchoOptions& o);
 };
 
 // The module, loaded once; throws std::runtime_error naming the file and the loader's reason when it cannot be.

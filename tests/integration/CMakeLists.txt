@@ -17,6 +17,9 @@ endfunction()
 
 landsim_integration_test(test_distributed test_distributed.cpp)
 landsim_integration_test(test_faults test_faults.cpp)
+# Issue 16: `landsim echo`, a best-effort consumer of a live run (docs/topic-contract.md "Watching a run").
+landsim_integration_test(test_echo test_echo.cpp)
+target_link_libraries(test_echo PRIVATE landsim_dds)
 # Issue 12: nothing lost in the run folder (a full disk, a killed run, another run's folder, summary.json's text).
 landsim_integration_test(test_run_folder test_run_folder.cpp)
 # docs/runtime.md "Checkpoint and resume": landsim resume, --restart-failed.

@@ -102,10 +102,11 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
 template <class T>
 class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoint {
  public:
-  explicit Reader(Participant& p) : p_(p) {
+  // profile: the data_reader profile of deploy/dds/landsim.xml (the topic's own unless given: `echo`'s best effort).
+  explicit Reader(Participant& p, const char* profile = Topic<T>::profile) : p_(p) {
     eprosima::fastdds::dds::DataReaderQos qos = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
-    if (p.subscriber()->get_datareader_qos_from_profile(Topic<T>::profile, qos) != ReturnCode_t::RETCODE_OK)
-      throw std::runtime_error(std::string("no data_reader profile '") + Topic<T>::profile + "' in " + profile_file());
+    if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+      throw std::runtime_error(std::string("no data_reader profile '") + profile + "' in " + profile_file());
     reader_ = p.subscriber()->create_datareader(p.template topic<T>(), qos, this);
     if (!reader_) throw std::runtime_error(std::string("cannot create a reader of ") + Topic<T>::name);
     p_.attach(this);
