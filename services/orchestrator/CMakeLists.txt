@@ -5,7 +5,7 @@ add_custom_target(landsim_commit
                   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${commit_header}
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/commit_header.cmake
                   BYPRODUCTS ${commit_header} COMMENT "landsim_commit.h: the source tree's commit" VERBATIM)
-add_library(landsim_run_folder STATIC run_folder.cpp)
+add_library(landsim_run_folder STATIC run_folder.cpp run_registry.cpp)
 add_dependencies(landsim_run_folder landsim_commit)
 target_include_directories(landsim_run_folder PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(landsim_run_folder PUBLIC landsim_simulation PRIVATE nlohmann_json::nlohmann_json)

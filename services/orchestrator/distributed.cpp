@@ -24,6 +24,7 @@
 #include "launch.hpp"
 #include "processes.hpp"
 #include "run_folder.hpp"
+#include "run_registry.hpp"
 #include "run_topology.hpp"
 #include "service_logs.hpp"
 #include "usage_error.hpp"
@@ -314,6 +315,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   config.write(rc);
 
   // 2. Grant steps: the window ahead of the slowest running vehicle, paced by the wall clock in real-time mode.
+  RunRegistry registry({0, domain, run_id, scenario, fs::absolute(o.out).string(), "", 0, s.end_time});  // landsim runs
   const auto run_start = Clock::now();
   long granted = -1;
   auto next_report = run_start;
@@ -364,6 +366,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
       checkpoints.fill(g);
       grants.write(g);
     }
+    registry.reached(static_cast<double>(std::max<long>(slowest, 0)) * s.frame);
     if (!o.quiet && Clock::now() >= next_report) {
       const double wall = std::chrono::duration<double>(Clock::now() - run_start).count();
       const double t = static_cast<double>(std::max<long>(slowest, 0)) * s.frame;

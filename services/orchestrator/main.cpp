@@ -28,6 +28,7 @@
 #include "flare_zone_report.hpp"
 #include "takeover_report.hpp"
 #include "run_folder.hpp"
+#include "run_registry.hpp"
 #include "runtime_module.hpp"
 #include "usage_error.hpp"
 #include "landsim_commit.h"
@@ -208,6 +209,7 @@ int main(int argc, char** argv) {
   auto* permissions_cmd = orchestrator::add_security_permissions_command(app, permissions_options);
   orchestrator::HostOptions host_options;
   auto* host_cmd = orchestrator::add_host_command(app, host_options);
+  auto* runs_cmd = app.add_subcommand("runs", "list the distributed runs alive on this host (domain, progress, folder)");
   orchestrator::EchoOptions echo_options;
   auto* echo_cmd = orchestrator::add_echo_command(app, echo_options);
   try {
@@ -254,6 +256,7 @@ int main(int argc, char** argv) {
     if (*permissions_cmd) return orchestrator::runtime().security_permissions(permissions_options);
     if (*host_cmd) return orchestrator::runtime().host(host_options);
     if (*echo_cmd) return orchestrator::runtime().echo(echo_options);
+    if (*runs_cmd) return orchestrator::list_runs();
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -53,12 +53,6 @@ std::string host_name() {
   return gethostname(name, sizeof name - 1) == 0 ? name : "";
 }
 
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
 
 // The files a run writes into its folder (docs/runtime.md "The run folder"); `csv`: one of the CSV files (the
 // in-process runner's vehicle_N.csv, the recorder's topics and vehicle_N.csv).
@@ -73,6 +67,13 @@ bool run_file(const std::string& name, bool* csv) {
 }
 
 }  // namespace
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
 
 void prepare_run_folder(const std::string& dir, bool force, bool recorder_elsewhere) {
   std::error_code error;

@@ -11,6 +11,9 @@
 
 namespace landsim::orchestrator {
 
+// Now, UTC, ISO 8601 to the second ("2026-12-17T05:36:07Z").
+std::string utc_now();
+
 // Before anything starts: a folder that holds another run's files is refused (UsageError, exit 2) unless `force`,
 // which removes them. With the recorder started elsewhere the CSV files are its, of this run, and stay.
 void prepare_run_folder(const std::string& dir, bool force, bool recorder_elsewhere);

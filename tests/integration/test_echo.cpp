@@ -83,4 +83,34 @@ TEST(Echo, PrintsTheRecordersRowsAndAConsumerStoppedForTenSecondsChangesNothing)
   std::cout << "  " << compared << " lines of vehicle 1 equal to the recorder's rows, of " << rows.size() << "\n";
 }
 
+TEST(Runs, ListsTheRunsAliveOnThisHostAndNotOnesWhoseOrchestratorIsGone) {
+  const std::string dir = temp_dir();
+  setenv("LANDSIM_RUNS_DIR", (dir + "/registry").c_str(), 1);  // this test's own listing, for its children too
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 10);
+  // A file left by an orchestrator killed by SIGKILL: its pid is that of a child that has ended.
+  const pid_t gone = fork();
+  if (gone == 0) _exit(0);
+  waitpid(gone, nullptr, 0);
+  std::filesystem::create_directories(dir + "/registry");
+  std::ofstream(dir + "/registry/" + std::to_string(gone) + ".json")
+      << R"({"pid": )" << gone << R"(, "domain": 7, "run": "killed", "scenario": "x", "out": "y", "started_utc": "",
+             "t": 1, "end_time": 2})";
+  Process landsim = start({bin("landsim"), "run", file, "--out", dir + "/run", "--realtime", "2", "--quiet"},
+                          dir + "/landsim.txt");
+  std::string listed;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (listed.find(dir + "/run") == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+    run({bin("landsim"), "runs"}, &listed, dir);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  EXPECT_NE(listed.find(std::to_string(landsim.pid) + " "), std::string::npos) << listed;
+  EXPECT_NE(listed.find(file + " -> " + dir + "/run"), std::string::npos) << listed;
+  EXPECT_EQ(listed.find("killed"), std::string::npos) << listed;
+  ASSERT_EQ(landsim.wait_for(60), 0) << landsim.output();
+  run({bin("landsim"), "runs"}, &listed, dir);
+  EXPECT_EQ(listed, "no landsim run alive on this host\n");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/registry/" + std::to_string(landsim.pid) + ".json"));
+  unsetenv("LANDSIM_RUNS_DIR");
+}
+
 }  // namespace
