@@ -210,6 +210,8 @@ int main(int argc, char** argv) {
   orchestrator::HostOptions host_options;
   auto* host_cmd = orchestrator::add_host_command(app, host_options);
   auto* runs_cmd = app.add_subcommand("runs", "list the distributed runs alive on this host (domain, progress, folder)");
+  orchestrator::TopicsOptions topics_options;
+  auto* topics_cmd = orchestrator::add_topics_command(app, topics_options);
   orchestrator::EchoOptions echo_options;
   auto* echo_cmd = orchestrator::add_echo_command(app, echo_options);
   try {
@@ -257,6 +259,7 @@ int main(int argc, char** argv) {
     if (*host_cmd) return orchestrator::runtime().host(host_options);
     if (*echo_cmd) return orchestrator::runtime().echo(echo_options);
     if (*runs_cmd) return orchestrator::list_runs();
+    if (*topics_cmd) return orchestrator::runtime().topics(topics_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -5,6 +5,7 @@
 #include "optimize_command.hpp"
 #include "resume_command.hpp"
 #include "security_command.hpp"
+#include "topics_command.hpp"
 
 namespace landsim::orchestrator {
 
@@ -56,6 +57,14 @@ CLI::App* add_echo_command(CLI::App& app, EchoOptions& o) {
   cmd->add_option("--vehicle", o.vehicle, "this vehicle's samples only")->check(CLI::PositiveNumber);
   cmd->add_option("--every", o.every, "every K-th sample")->check(CLI::PositiveNumber);
   cmd->add_option("--count", o.count, "stop after this many lines")->check(CLI::NonNegativeNumber);
+  return cmd;
+}
+
+CLI::App* add_topics_command(CLI::App& app, TopicsOptions& o) {
+  auto* cmd = app.add_subcommand("topics", "list a live run's topics, their types, writers and readers "
+                                           "(docs/topic-contract.md)");
+  cmd->add_option("--domain", o.domain, "the run's DDS domain id (landsim runs)")->required()->check(CLI::Range(0, 232));
+  cmd->add_option("--wait", o.wait, "s of discovery before the listing")->check(CLI::PositiveNumber);
   return cmd;
 }
 

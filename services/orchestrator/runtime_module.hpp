@@ -5,6 +5,7 @@
 // (docs/runtime.md "In one process"). The module is build/bin/landsim-runtime.so, beside the executable.
 #include "distributed.hpp"
 #include "echo_command.hpp"
+#include "topics_command.hpp"
 #include "host_command.hpp"
 #include "optimize_command.hpp"
 #include "resume_command.hpp"
@@ -20,6 +21,7 @@ struct RuntimeModule {
   int (*security_permissions)(const SecurityPermissionsOptions& o);
   int (*host)(const HostOptions& o);
   int (*echo)(const EchoOptions& o);
+  int (*topics)(const TopicsOptions& o);
 };
 
 // The module, loaded once; throws std::runtime_error naming the file and the loader's reason when it cannot be.

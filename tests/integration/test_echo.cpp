@@ -1,6 +1,7 @@
-// `landsim echo` (issue 16, docs/topic-contract.md "Watching a run"): a live run's samples as JSON lines, equal to the
-// recorder's rows for the same steps, from a best-effort reader that cannot slow or stall the run — a consumer
-// stopped for 10 s mid-run changes neither the run's history nor its end.
+// Watching a run (issue 16, docs/topic-contract.md "Watching a run"): `landsim echo`, a live run's samples as JSON
+// lines equal to the recorder's rows for the same steps, from a best-effort reader that cannot slow or stall the run
+// (a consumer stopped for 10 s mid-run changes neither the run's history nor its end); `landsim topics`, the
+// topics with their types, writers and readers; `landsim runs`, the runs alive on this host.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -51,7 +52,16 @@ TEST(Echo, PrintsTheRecordersRowsAndAConsumerStoppedForTenSecondsChangesNothing)
                           dir + "/stalled.jsonl");
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_EQ(kill(stalled.pid, SIGSTOP), 0);
-  std::this_thread::sleep_for(std::chrono::seconds(10));
+  // Meanwhile, `landsim topics`: the run's topics with their types, writers and readers (the echoes among them).
+  std::string listed;
+  EXPECT_EQ(run({bin("landsim"), "topics", "--domain", std::to_string(domain), "--wait", "1.5"}, &listed, dir), 0);
+  EXPECT_NE(listed.find("landsim/vehicle_state  [landsim::msg::VehicleState]\n  writer: plant pid "),
+            std::string::npos)
+      << listed;
+  for (const char* reader : {"atmosphere", "autopilot", "pilot", "recorder", "orchestrator", "echo (no role)"})
+    EXPECT_NE(listed.find("  reader: " + std::string(reader) + " pid "), std::string::npos) << reader << "\n" << listed;
+  EXPECT_NE(listed.find("landsim/air_data  [landsim::msg::AirData]\n  writer: atmosphere pid "), std::string::npos);
+  std::this_thread::sleep_for(std::chrono::seconds(8));
   kill(stalled.pid, SIGCONT);
   ASSERT_EQ(landsim.wait_for(60), 0) << landsim.output();
   kill(echo.pid, SIGTERM);

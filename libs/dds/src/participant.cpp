@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <sstream>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
@@ -82,8 +83,26 @@ class Participant::Listener : public fdds::DomainParticipantListener {
     }
     p_.notify();
   }
+  // Endpoint discovery (the writers and readers of every participant), for `landsim topics`.
+  void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    seen(info.info.guid(), info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER,
+         info.info.topicName().to_string(), info.info.typeName().to_string(), Direction::write);
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    seen(info.info.guid(), info.status == Status::DISCOVERED_READER || info.status == Status::CHANGED_QOS_READER,
+         info.info.topicName().to_string(), info.info.typeName().to_string(), Direction::read);
+  }
 
  private:
+  void seen(const eprosima::fastrtps::rtps::GUID_t& guid, bool alive, const std::string& topic, const std::string& type,
+            Direction d) {
+    std::ostringstream key;
+    key << guid;
+    std::lock_guard<std::mutex> lock(p_.mutex());
+    p_.seen(key.str(), alive ? std::optional<SeenEndpoint>({participant_id(guid.guidPrefix), topic, type, d}) : std::nullopt);
+  }
   Participant& p_;
 };
 
@@ -119,6 +138,11 @@ Participant::Participant(int domain, const Member& me, const Security& security)
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create the DDS publisher/subscriber");
+}
+
+void Participant::seen(const std::string& guid, std::optional<SeenEndpoint> endpoint) {
+  if (endpoint) seen_[guid] = std::move(*endpoint);
+  else seen_.erase(guid);
 }
 
 void Participant::arrived(const ParticipantId& id, const std::optional<Member>& member) {

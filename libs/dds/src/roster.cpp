@@ -143,6 +143,11 @@ const Member* Roster::owning(const ParticipantId& id, Role role) const {
   return owner ? &*it->second.member : nullptr;
 }
 
+std::optional<Member> Roster::member(const ParticipantId& id) const {
+  const auto it = entries_.find(id);
+  return it == entries_.end() ? std::nullopt : it->second.member;
+}
+
 std::optional<Member> Roster::owner(Role role) const {
   if (me_.role == role && !duplicate_of_) return me_;
   for (const auto& [id, e] : entries_)

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ void request_stop();
 // A free domain id (10…229), reserved for this process by flock on /tmp/landsim-domain-N.lock until it exits
 // (docs/runtime.md: parallel runs and tests never cross).
 int reserve_domain();
+
+// A writer or reader of the domain that discovery told of (`landsim topics`).
+struct SeenEndpoint {
+  ParticipantId participant;
+  std::string topic, type;
+  Direction direction;
+};
 
 class Participant {
  public:
@@ -82,6 +90,9 @@ class Participant {
   // Discovery's news (participant.cpp's listener), with the lock held.
   void arrived(const ParticipantId& id, const std::optional<Member>& member);
   void departed(const ParticipantId& id, Departure how);
+  // Every writer and reader discovery has told of and not of its end, by GUID; only with the lock held.
+  const std::map<std::string, SeenEndpoint>& seen_endpoints() const { return seen_; }
+  void seen(const std::string& guid, std::optional<SeenEndpoint> endpoint);  // nullopt: it is gone
   // Hands the roster's notices to the watcher, when there is one (else they wait for roster().take_notices()).
   void dispatch();
   // With the lock held; what came before the watcher (discovery may be done by then) goes to it at once.
@@ -104,6 +115,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::vector<const Endpoint*> endpoints_;
+  std::map<std::string, SeenEndpoint> seen_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::chrono::microseconds poll_{0};  // 0: woken by every arrival

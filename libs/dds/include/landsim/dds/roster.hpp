@@ -56,6 +56,8 @@ class Roster {
   // The owner's Member when participant `id` owns `role` (its vehicles: which of the role's vehicles it owns).
   const Member* owning(const ParticipantId& id, Role role) const;
   std::optional<Member> owner(Role role) const;  // this process included
+  // What participant `id` is (nullopt: not discovered, or not a landsim process).
+  std::optional<Member> member(const ParticipantId& id) const;
   bool i_am_duplicate() const { return duplicate_of_.has_value(); }
   // What happened since the last call.
   std::vector<Notice> take_notices();
