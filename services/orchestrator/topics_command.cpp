@@ -30,9 +30,10 @@ int topics(const TopicsOptions& o) {
     std::multiset<std::string> writers, readers;
   };
   std::map<std::string, Row> rows;
+  const std::map<std::string, dds::SeenEndpoint> seen = p.seen_endpoints();
   {
-    std::lock_guard<std::mutex> lock(p.mutex());
-    for (const auto& [guid, e] : p.seen_endpoints()) {
+    std::lock_guard<std::mutex> lock(p.mutex());  // the roster's
+    for (const auto& [guid, e] : seen) {
       Row& r = rows[e.topic];
       r.types.insert(e.type);
       (e.direction == dds::Direction::write ? r.writers : r.readers).insert(who(p.roster(), e.participant));

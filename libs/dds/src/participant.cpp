@@ -98,9 +98,9 @@ class Participant::Listener : public fdds::DomainParticipantListener {
  private:
   void seen(const eprosima::fastrtps::rtps::GUID_t& guid, bool alive, const std::string& topic, const std::string& type,
             Direction d) {
+    if (!p_.keeps_endpoints_) return;  // a process of the run
     std::ostringstream key;
     key << guid;
-    std::lock_guard<std::mutex> lock(p_.mutex());
     p_.seen(key.str(), alive ? std::optional<SeenEndpoint>({participant_id(guid.guidPrefix), topic, type, d}) : std::nullopt);
   }
   Participant& p_;
@@ -110,7 +110,8 @@ Participant::Participant(int domain, const std::string& name, const Security& se
     : Participant(domain, Member::me(std::nullopt, name, ""), security) {}
 
 Participant::Participant(int domain, const Member& me, const Security& security)
-    : name_(me.name), domain_(domain), roster_(me), listener_(std::make_unique<Listener>(*this)) {
+    : name_(me.name), domain_(domain), roster_(me), listener_(std::make_unique<Listener>(*this)),
+      keeps_endpoints_(!me.role) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   static std::once_flag loaded;
   std::call_once(loaded, [&] {
@@ -141,8 +142,15 @@ Participant::Participant(int domain, const Member& me, const Security& security)
 }
 
 void Participant::seen(const std::string& guid, std::optional<SeenEndpoint> endpoint) {
+  if (!keeps_endpoints_) return;
+  std::lock_guard<std::mutex> lock(seen_mutex_);
   if (endpoint) seen_[guid] = std::move(*endpoint);
   else seen_.erase(guid);
+}
+
+std::map<std::string, SeenEndpoint> Participant::seen_endpoints() const {
+  std::lock_guard<std::mutex> lock(seen_mutex_);
+  return seen_;
 }
 
 void Participant::arrived(const ParticipantId& id, const std::optional<Member>& member) {

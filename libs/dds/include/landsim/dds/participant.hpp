@@ -90,8 +90,10 @@ class Participant {
   // Discovery's news (participant.cpp's listener), with the lock held.
   void arrived(const ParticipantId& id, const std::optional<Member>& member);
   void departed(const ParticipantId& id, Departure how);
-  // Every writer and reader discovery has told of and not of its end, by GUID; only with the lock held.
-  const std::map<std::string, SeenEndpoint>& seen_endpoints() const { return seen_; }
+  // A tool's participant (a Member without a role: `landsim topics`) keeps every writer and reader discovery has
+  // told of and not of its end, by GUID; a process of the run keeps none. Under a lock of their own, never the
+  // participant's: discovery's thread takes no lock a thread of ours holds while it calls into Fast DDS.
+  std::map<std::string, SeenEndpoint> seen_endpoints() const;
   void seen(const std::string& guid, std::optional<SeenEndpoint> endpoint);  // nullopt: it is gone
   // Hands the roster's notices to the watcher, when there is one (else they wait for roster().take_notices()).
   void dispatch();
@@ -115,7 +117,9 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::vector<const Endpoint*> endpoints_;
+  const bool keeps_endpoints_;
   std::map<std::string, SeenEndpoint> seen_;
+  mutable std::mutex seen_mutex_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::chrono::microseconds poll_{0};  // 0: woken by every arrival
