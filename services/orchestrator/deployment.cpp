@@ -17,8 +17,9 @@ namespace landsim::orchestrator {
 sim::Deployment load_deployment(const std::string& file) {
   sim::DeploymentServices services;
   for (dds::Role r : dds::every_service()) services.known.push_back(dds::role_name(r));
-  // Those with --vehicles: one process a vehicle's share (docs/topic-contract.md "Starting a service by hand").
-  for (dds::Role r : {dds::Role::plant, dds::Role::autopilot, dds::Role::pilot}) services.per_vehicle.push_back(dds::role_name(r));
+  // Those that every vehicle has, each process serving its share (--vehicles). Not the pilot: only the vehicles
+  // with a pilot have one, and readiness asks a role's owners to cover every vehicle (docs/deployment.md).
+  for (dds::Role r : {dds::Role::plant, dds::Role::autopilot}) services.per_vehicle.push_back(dds::role_name(r));
   return sim::load_deployment(file, services);
 }
 

@@ -11,7 +11,7 @@ namespace {
 using namespace landsim::sim;
 
 const DeploymentServices kServices{{"plant", "atmosphere", "ship", "autopilot", "pilot", "trajopt", "recorder"},
-                                   {"plant", "autopilot", "pilot"}};
+                                   {"plant", "autopilot"}};
 const std::string kShipped = "deploy/deployments/three_hosts.yaml";
 
 TEST(DeploymentFile, TheShippedThreeHostsRead) {
@@ -88,8 +88,11 @@ TEST(DeploymentFile, AServiceSplitByVehicleReadsAndOverlapsAreRefused) {
   refused("{plant: [3, 4], autopilot: [3, 4]}", "{autopilot: [3, 4]}", 16, "hosts[2].services",
           "'plant' runs on host 'plant_host' already (to split it by vehicle, give each host its vehicles)");
   refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 2], autopilot: [1, 2], ship: [1]}", 10,
-          "hosts[0].vehicles.ship", "only plant, autopilot, pilot may be split");
+          "hosts[0].vehicles.ship", "only plant, autopilot may be split");
   refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 2], pilot: [1, 2]}", 10, "hosts[0].vehicles.pilot",
+          "only plant, autopilot may be split");
+  refused("services: [plant, autopilot]\n    vehicles: {plant: [1, 2], autopilot: [1, 2]}",
+          "services: [plant]\n    vehicles: {plant: [1, 2], autopilot: [1, 2]}", 10, "hosts[0].vehicles.autopilot",
           "not among this host's services");
   refused("{plant: [1, 2], autopilot: [1, 2]}", "{plant: [1, 1], autopilot: [1, 2]}", 10, "hosts[0].vehicles.plant",
           "vehicle 1 is named twice");
