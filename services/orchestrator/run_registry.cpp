@@ -13,7 +13,6 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "landsim/sim/output_file.hpp"
 #include "run_folder.hpp"
 
 namespace landsim::orchestrator {
@@ -69,7 +68,11 @@ void RunRegistry::write() const {
   const nlohmann::ordered_json j{{"pid", entry_.pid},           {"domain", entry_.domain}, {"run", entry_.run},
                                  {"scenario", entry_.scenario}, {"out", entry_.out},       {"started_utc", entry_.started_utc},
                                  {"t", entry_.t},               {"end_time", entry_.end_time}};
-  sim::write_atomically(file_, j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
+  // Replaced whole (a reader never sees half a file), but not synced to the disk: this is called from the
+  // orchestrator's lockstep loop, and a listing in /tmp need not outlive the machine.
+  const std::string partial = file_ + ".partial";
+  std::ofstream(partial) << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+  fs::rename(partial, file_);
 }
 
 std::vector<RunEntry> live_runs() {
