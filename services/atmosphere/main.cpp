@@ -11,8 +11,8 @@ int main(int argc, char** argv) try {
   const auto options = landsim::dds::parse_service_options(argc, argv, "atmosphere");
   const sim::Scenario scenario = sim::load_scenario(options.scenario);
   landsim::dds::Service service(options);
-  landsim::dds::Reader<landsim::msg::VehicleState> states(service.participant());
-  landsim::dds::Writer<landsim::msg::AirData> air(service.participant());
+  landsim::dds::BatchReader<landsim::msg::VehicleState> states(service.participant());
+  landsim::dds::BatchWriter<landsim::msg::AirData> air(service.participant());
   service.announce_ready(services::run_topology(scenario));
   // A function of place and time (the turbulence too: wind_field.hpp): nothing to keep at a checkpoint.
   services::Checkpointing checkpoints(service, true);

@@ -31,10 +31,10 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   const auto options = landsim::dds::parse_service_options(argc, argv, name);
   const sim::Scenario scenario = sim::load_scenario(options.scenario);
   landsim::dds::Service service(options);
-  landsim::dds::Reader<landsim::msg::VehicleState> states(service.participant());
-  landsim::dds::Reader<landsim::msg::AirData> air(service.participant());
+  landsim::dds::BatchReader<landsim::msg::VehicleState> states(service.participant());
+  landsim::dds::BatchReader<landsim::msg::AirData> air(service.participant());
   landsim::dds::Reader<landsim::msg::ShipState> ship(service.participant());
-  landsim::dds::Writer<landsim::msg::Controls> controls(service.participant());
+  landsim::dds::BatchWriter<landsim::msg::Controls> controls(service.participant());
   std::map<unsigned, SourceChannel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))
     if (role.serves(*v)) channels[static_cast<unsigned>(v->id)] = {v, role.source(scenario, *v, service), 0, false, {}};

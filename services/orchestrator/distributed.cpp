@@ -105,7 +105,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   p.poll_every(std::chrono::milliseconds(1));
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
-  landsim::dds::Reader<landsim::msg::VehicleState> states(p);
+  landsim::dds::BatchReader<landsim::msg::VehicleState> states(p);
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Reader<landsim::msg::Summary> summaries(p);

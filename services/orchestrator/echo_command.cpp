@@ -19,9 +19,10 @@ struct HasVehicle : std::false_type {};
 template <class T>
 struct HasVehicle<T, std::void_t<decltype(std::declval<const T&>().vehicle())>> : std::true_type {};
 
-template <class T>
+// Wire: the topic read — T's own, or the lockstep's batch of T (its items printed one by one).
+template <class T, class Wire = T>
 int echo_topic(dds::Participant& p, const EchoOptions& o) {
-  dds::Reader<T> reader(p, "echo");  // best effort (deploy/dds/landsim.xml)
+  dds::Reader<T, Wire> reader(p, "echo");  // best effort (deploy/dds/landsim.xml)
   std::deque<T> batch;
   long seen = 0, printed = 0;
   while (!dds::stop_requested() && (o.count == 0 || printed < o.count)) {
@@ -49,12 +50,20 @@ template <class T>
 std::pair<const std::string, Echo> entry() {
   return {dds::Topic<T>::name, &echo_topic<T>};
 }
+// A per-vehicle type of the lockstep: read from the run's batches (docs/topic-contract.md "Batches"), so that
+// watching never makes a service write the per-vehicle view; under either name.
+template <class T>
+std::pair<const std::string, Echo> batched(bool batch_name) {
+  using Batch = typename dds::BatchOf<T>::type;
+  return {batch_name ? dds::Topic<Batch>::name : dds::Topic<T>::name, &echo_topic<T, Batch>};
+}
 
 }  // namespace
 
 int echo(const EchoOptions& o) {
   static const std::map<std::string, Echo> topics{
-      entry<msg::VehicleState>(), entry<msg::AirData>(),   entry<msg::Controls>(),  entry<msg::VehicleEnd>(),
+      batched<msg::VehicleState>(false), batched<msg::AirData>(false), batched<msg::Controls>(false),
+      batched<msg::VehicleState>(true), batched<msg::AirData>(true), batched<msg::Controls>(true), entry<msg::VehicleEnd>(),
       entry<msg::ShipState>(),    entry<msg::Event>(),     entry<msg::StepGrant>(), entry<msg::RunConfig>(),
       entry<msg::Summary>(),      entry<msg::ServiceLog>()};
   const std::string name = o.topic.rfind("landsim/", 0) == 0 ? o.topic : "landsim/" + o.topic;

@@ -21,9 +21,9 @@ int main(int argc, char** argv) try {
   const auto options = landsim::dds::parse_service_options(argc, argv, "plant");
   const sim::Scenario s = sim::load_scenario(options.scenario);
   landsim::dds::Service service(options);
-  landsim::dds::Reader<landsim::msg::AirData> air(service.participant());
-  landsim::dds::Reader<landsim::msg::Controls> controls(service.participant());
-  landsim::dds::Writer<landsim::msg::VehicleState> states(service.participant());
+  landsim::dds::BatchReader<landsim::msg::AirData> air(service.participant());
+  landsim::dds::BatchReader<landsim::msg::Controls> controls(service.participant());
+  landsim::dds::BatchWriter<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::Writer<landsim::msg::VehicleEnd> ends(service.participant());
   std::map<unsigned, VehicleRun> runs;
   for (const sim::Vehicle* v : services::served_vehicles(s, options.vehicles)) {
@@ -102,7 +102,8 @@ int main(int argc, char** argv) try {
       all_done = false;
       landsim::msg::AirData a;
       landsim::msg::Controls c;
-      bool granted, inputs;
+      bool inputs;
+      long granted;  // the grant's step_max (−1: not started)
       {
         std::lock_guard<std::mutex> lock(service.participant().mutex());
         if (!r.started && r.inputs.has<landsim::msg::AirData>(-1)) {
@@ -110,7 +111,7 @@ int main(int argc, char** argv) try {
           r.x = ic.x, r.flown = ic.u, r.started = true;
           r.inputs.erase_before(0);
         }
-        granted = r.started && service.granted() >= r.k;
+        granted = r.started ? service.granted() : -1;
         inputs = r.published && r.inputs.complete(r.k);
         if (inputs) {
           a = r.inputs.at<landsim::msg::AirData>(r.k);
@@ -118,13 +119,17 @@ int main(int argc, char** argv) try {
           r.inputs.erase_before(r.k + 1);
         }
       }
-      const double t = static_cast<double>(r.k) * s.frame;
-      if (!r.published) {
-        if (!granted) continue;
+      // Step k granted: who flies frame k (SPEC §13's arbitration), and state k out.
+      const auto open_frame = [&] {
+        const double t = static_cast<double>(r.k) * s.frame;
         r.engaged = r.arbiter->decide(t, airframe::main_gear_height(r.x, s.aircraft), r.mode);
         if (r.arbiter->took_over_at(t)) service.event(id, r.k, t, "takeover", "the pilot flies");
         r.published = true;
         publish(r, r.k, t, false);
+      };
+      const double t = static_cast<double>(r.k) * s.frame;
+      if (!r.published) {
+        if (granted >= r.k) open_frame();
         continue;  // its inputs come later
       }
       if (!inputs) continue;
@@ -141,6 +146,8 @@ int main(int argc, char** argv) try {
       if (out.end) {  // the touchdown state inside the frame, with the frame's controls and source
         publish(r, r.k, out.t, true);
         end(r, r.k, out.t, sim::EndReason::kTouchdown, "");
+      } else if (granted >= r.k) {
+        open_frame();  // in the same turn: its state goes out in this turn's batch
       }
     }
   }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "landsim/sim/csv_row.hpp"
 #include "landsim/sim/csv_writer.hpp"
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
@@ -41,6 +42,8 @@ class RawCsv {
     f_.print(fmt, a...);
     f_.put('\n');
   }
+  // A row of numbers and bounded names (sim::CsvRow: the shortest digits that read back to each double).
+  void line(sim::CsvRow& row) { f_.put(row.line()); }
   void flush() { f_.flush(); }
   void close() { f_.close(); }
 
@@ -61,9 +64,9 @@ const char* or_none(const Text& t) {
 int record(landsim::dds::Service& service, const sim::Scenario& s, const std::string& out) {
   auto& p = service.participant();
   p.poll_every(std::chrono::milliseconds(5));  // outside the lockstep: the samples in batches, not a wake-up each
-  landsim::dds::Reader<landsim::msg::VehicleState> states(p);
-  landsim::dds::Reader<landsim::msg::AirData> air(p);
-  landsim::dds::Reader<landsim::msg::Controls> controls(p);
+  landsim::dds::BatchReader<landsim::msg::VehicleState> states(p);
+  landsim::dds::BatchReader<landsim::msg::AirData> air(p);
+  landsim::dds::BatchReader<landsim::msg::Controls> controls(p);
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::ShipState> ship(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
@@ -140,29 +143,32 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   };
   while (checkpoints.wait(take, vehicles, ship_last, files, flush)) {
     for (auto& m : st) {
-      state_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,"
-                     "%.17g,%.17g,%.17g,%.17g,%s",
-                     m.vehicle(), static_cast<long long>(m.step()), m.t(), m.x()[0], m.x()[1], m.x()[2], m.x()[3],
-                     m.x()[4], m.x()[5], m.x()[6], m.x()[7], m.x()[8], m.x()[9], m.x()[10], m.x()[11],
-                     m.gear_height(), m.climb_rate(), m.touchdown() ? 1 : 0, m.u()[0], m.u()[1], m.u()[2], m.u()[3],
-                     or_none(m.engaged()));
+      sim::CsvRow row;
+      row.number(m.vehicle()).number(m.step()).number(m.t());
+      for (double x : m.x()) row.number(x);
+      row.number(m.gear_height()).number(m.climb_rate()).number(m.touchdown() ? 1 : 0);
+      for (double u : m.u()) row.number(u);
+      state_csv.line(row.text(or_none(m.engaged())));
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end() && m.step() >= 0) {  // −1: the trim point
         gap(it->second, "vehicle_state", m.step());
         it->second.states[m.step()] = m;
       }
     }
     for (auto& m : ai) {
-      air_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g", m.vehicle(), static_cast<long long>(m.step()), m.t(),
-                   m.wind()[0], m.wind()[1], m.wind()[2], m.density());
+      sim::CsvRow row;
+      row.number(m.vehicle()).number(m.step()).number(m.t());
+      for (double w : m.wind()) row.number(w);
+      air_csv.line(row.number(m.density()));
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end() && m.step() >= 0) {
         gap(it->second, "air_data", m.step());
         it->second.air[m.step()] = m;
       }
     }
     for (auto& m : co) {
-      controls_csv.line("%u,%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%d,%s", m.vehicle(), static_cast<long long>(m.step()),
-                        m.t(), m.u()[0], m.u()[1], m.u()[2], m.u()[3], m.source().c_str(), m.engaged() ? 1 : 0,
-                        or_none(m.mode()));
+      sim::CsvRow row;
+      row.number(m.vehicle()).number(m.step()).number(m.t());
+      for (double u : m.u()) row.number(u);
+      controls_csv.line(row.text(m.source().c_str()).number(m.engaged() ? 1 : 0).text(or_none(m.mode())));
       if (auto it = vehicles.find(m.vehicle()); it != vehicles.end()) {
         gap(it->second, "controls/" + m.source().to_string(), m.step());
         if (m.step() >= 0) it->second.controls[m.source().to_string()][m.step()] = m;
@@ -178,9 +184,11 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
         spdlog::warn("landsim-recorder: sequence gap in ship_state: {} after {}", m.step(), ship_last);
       ship_last = m.step();
       ships[m.step()] = services::ship_of(m);
-      ship_csv.line("%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", static_cast<long long>(m.step()),
-                    m.t(), m.touchdown_point()[0], m.touchdown_point()[1], m.touchdown_point()[2], m.velocity()[0],
-                    m.velocity()[1], m.velocity()[2], m.course(), m.approach_heading());
+      sim::CsvRow row;
+      row.number(m.step()).number(m.t());
+      for (double p : m.touchdown_point()) row.number(p);
+      for (double v : m.velocity()) row.number(v);
+      ship_csv.line(row.number(m.course()).number(m.approach_heading()));
     }
     for (auto& m : ev) {
       checkpoints.heard(m);

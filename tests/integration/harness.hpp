@@ -186,7 +186,14 @@ inline std::size_t expect_received_as_recorded(const std::string& run_dir, const
     const auto it = recorded.find({f[0], f[1]});
     EXPECT_NE(it, recorded.end()) << received[i];
     if (it != recorded.end()) {
-      EXPECT_EQ(std::vector<std::string>(f.begin() + 2, f.end()), it->second) << "vehicle " << f[0] << " step " << f[1];
+      // The same doubles: the recorder writes the fewest digits that read back to each, the consumer %.17g.
+      const auto values = [](auto first, auto last) {
+        std::vector<double> out;
+        for (; first != last; ++first) out.push_back(std::strtod(first->c_str(), nullptr));
+        return out;
+      };
+      EXPECT_EQ(values(f.begin() + 2, f.end()), values(it->second.begin(), it->second.end()))
+          << "vehicle " << f[0] << " step " << f[1];
     }
   }
   return received.empty() ? 0 : received.size() - 1;

@@ -68,11 +68,14 @@ TEST(Secure, ThePermissionsAreTheTopologysTableSignedByTheCa) {
   }
   EXPECT_EQ(writers["landsim/vehicle_state"], (std::set<std::string>{"plant"}));
   EXPECT_EQ(writers["landsim/controls"], (std::set<std::string>{"autopilot", "pilot"}));
+  EXPECT_EQ(writers["landsim/vehicle_state_batch"], (std::set<std::string>{"plant"}));  // the lockstep's batches
+  EXPECT_EQ(writers["landsim/controls_batch"], (std::set<std::string>{"autopilot", "pilot"}));
+  EXPECT_EQ(writers["landsim/air_data_batch"], (std::set<std::string>{"atmosphere"}));
   EXPECT_EQ(writers["landsim/step_grant"], (std::set<std::string>{"orchestrator"}));
   EXPECT_EQ(writers["landsim/ship_state"], (std::set<std::string>{"ship"}));
   EXPECT_EQ(writers["landsim/service_log"], (std::set<std::string>{"host"}));  // a run over hosts' landsim host
   for (const auto& [topic, ids] : writers) EXPECT_EQ(ids.count("consumer"), 0u) << topic;
-  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 12u);
+  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 15u);
 }
 
 TEST(Secure, AFolderWithoutTheCertificatesIsRefusedBeforeAnythingStarts) {
@@ -139,10 +142,11 @@ TEST(Secure, ARunGivesTheUnsecuredHistoriesAndACycloneConsumerWithItsCertificate
             << lines(dir + "/run/vehicle_state.csv").size() - 1 << " states\n";
 }
 
-// On a secure run's domain: a Fast DDS participant without a certificate reads vehicle_state and floods controls
-// (an elevator hard over, for every step of vehicle 1), a Cyclone consumer without one reads vehicle_state; a Fast
-// DDS participant with the consumer's certificate reads the states (they were there to be seen) but cannot create a
-// controls writer, and neither can the Cyclone autopilot with that certificate. The history is the in-process one.
+// On a secure run's domain: a Fast DDS participant without a certificate reads the state batches and floods
+// controls batches (an elevator hard over, for every step of vehicle 1), a Cyclone consumer without one reads
+// vehicle_state; a Fast DDS participant with the consumer's certificate reads the states (the consumers' view: they
+// were there to be seen) but cannot create a controls writer, batch or view, and neither can the Cyclone autopilot
+// with that certificate. The history is the in-process one.
 TEST(Secure, NoParticipantWithoutACertificateOrAWritePermissionSeesOrChangesTheFlight) {
   const std::string dir = temp_dir();
   const std::string file = scenario_copy(dir, "default.yaml", 20);
@@ -155,15 +159,17 @@ TEST(Secure, NoParticipantWithoutACertificateOrAWritePermissionSeesOrChangesTheF
   Process cyclone_writer = start({bin("landsim-cyclone-autopilot"), std::to_string(domain)}, dir + "/cyclone-writer.txt");
 
   landsim::dds::Participant intruder(domain, "intruder");
-  landsim::dds::Reader<landsim::msg::VehicleState> seen(intruder);
-  landsim::dds::Writer<landsim::msg::Controls> injected(intruder);
+  landsim::dds::BatchReader<landsim::msg::VehicleState> seen(intruder);
+  landsim::dds::Writer<landsim::msg::ControlsBatch> injected(intruder);
   landsim::dds::Participant listener(domain, "listener", {certificates(), "consumer"});
   landsim::dds::Reader<landsim::msg::VehicleState> heard(listener);
-  EXPECT_THROW(landsim::dds::Writer<landsim::msg::Controls> denied(listener), std::runtime_error);
+  EXPECT_THROW(landsim::dds::Writer<landsim::msg::ControlsBatch> denied(listener), std::runtime_error);
+  EXPECT_THROW(landsim::dds::Writer<landsim::msg::Controls> denied_view(listener), std::runtime_error);
 
   std::atomic<bool> running{true};
   std::atomic<int> matched{0};
   std::thread flood([&] {
+    landsim::msg::ControlsBatch batch;
     landsim::msg::Controls c;
     c.vehicle(1);
     c.source("autopilot");
@@ -171,7 +177,8 @@ TEST(Secure, NoParticipantWithoutACertificateOrAWritePermissionSeesOrChangesTheF
       c.step(step);
       c.u({1.0, -0.35, 0.0, 0.0});
       c.engaged(true);
-      injected.write(c);
+      batch.items({c});
+      injected.write(batch);
       matched = std::max(matched.load(), injected.matched() + seen.matched());
       std::this_thread::sleep_for(std::chrono::microseconds(500));
     }

@@ -203,6 +203,7 @@ void Participant::notify() {
 }
 
 bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout) {
+  send_held();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);
   while (!ready()) {

@@ -65,6 +65,11 @@ constexpr const char* kSummary = Topic<msg::Summary>::name;
 constexpr const char* kRequest = Topic<msg::OptimizationRequest>::name;
 constexpr const char* kReply = Topic<msg::OptimizationReply>::name;
 constexpr const char* kLog = Topic<msg::ServiceLog>::name;
+// The lockstep's batches (issue 14, docs/topic-contract.md "Batches"); the per-vehicle topics above are the
+// consumers' view of the same samples: written, read by no process of the run.
+constexpr const char* kStates = Topic<msg::VehicleStateBatch>::name;
+constexpr const char* kControlsBatch = Topic<msg::ControlsBatch>::name;
+constexpr const char* kAirBatch = Topic<msg::AirDataBatch>::name;
 
 // The table (DESIGN "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes what"). Every
 // service writes `event` (its ready, and what happens) and reads `step_grant` (the window, and the run's stop):
@@ -72,49 +77,53 @@ constexpr const char* kLog = Topic<msg::ServiceLog>::name;
 constexpr Row kTable[] = {
     {Role::orchestrator, W, kGrant, When::always},
     {Role::orchestrator, W, kConfig, When::always},
-    {Role::orchestrator, R, kState, When::always},  // progress
+    {Role::orchestrator, R, kStates, When::always},  // progress
     {Role::orchestrator, R, kEnd, When::always},
     {Role::orchestrator, R, kEvent, When::always},
     {Role::orchestrator, R, kSummary, When::always},
     {Role::orchestrator, R, kLog, When::hosts},  // into the run folder
 
-    {Role::plant, W, kState, When::always},
+    {Role::plant, W, kStates, When::always},
+    {Role::plant, W, kState, When::always},  // the consumers' view
     {Role::plant, W, kEnd, When::always},
     {Role::plant, W, kEvent, When::always},
-    {Role::plant, R, kAir, When::always},
-    {Role::plant, R, kControls, When::always},
+    {Role::plant, R, kAirBatch, When::always},
+    {Role::plant, R, kControlsBatch, When::always},
     {Role::plant, R, kGrant, When::always},
 
-    {Role::atmosphere, W, kAir, When::always},
+    {Role::atmosphere, W, kAirBatch, When::always},
+    {Role::atmosphere, W, kAir, When::always},  // the consumers' view
     {Role::atmosphere, W, kEvent, When::always},
-    {Role::atmosphere, R, kState, When::always},
+    {Role::atmosphere, R, kStates, When::always},
     {Role::atmosphere, R, kGrant, When::always},
 
     {Role::ship, W, kShip, When::always},
     {Role::ship, W, kEvent, When::always},
     {Role::ship, R, kGrant, When::always},
 
-    {Role::autopilot, W, kControls, When::always},
+    {Role::autopilot, W, kControlsBatch, When::always},
+    {Role::autopilot, W, kControls, When::always},  // the consumers' view
     {Role::autopilot, W, kEvent, When::always},
     {Role::autopilot, W, kRequest, When::anthropocentric},  // the desired trajectory, solved once per run
-    {Role::autopilot, R, kState, When::always},
-    {Role::autopilot, R, kAir, When::always},
+    {Role::autopilot, R, kStates, When::always},
+    {Role::autopilot, R, kAirBatch, When::always},
     {Role::autopilot, R, kShip, When::ship},
     {Role::autopilot, R, kReply, When::anthropocentric},
     {Role::autopilot, R, kGrant, When::always},
 
-    {Role::pilot, W, kControls, When::always},
+    {Role::pilot, W, kControlsBatch, When::always},
+    {Role::pilot, W, kControls, When::always},  // the consumers' view
     {Role::pilot, W, kEvent, When::always},
-    {Role::pilot, R, kState, When::always},
-    {Role::pilot, R, kAir, When::always},
+    {Role::pilot, R, kStates, When::always},
+    {Role::pilot, R, kAirBatch, When::always},
     {Role::pilot, R, kShip, When::ship},
     {Role::pilot, R, kGrant, When::always},
 
     {Role::recorder, W, kSummary, When::always},
     {Role::recorder, W, kEvent, When::always},
-    {Role::recorder, R, kState, When::always},
-    {Role::recorder, R, kAir, When::always},
-    {Role::recorder, R, kControls, When::always},
+    {Role::recorder, R, kStates, When::always},
+    {Role::recorder, R, kAirBatch, When::always},
+    {Role::recorder, R, kControlsBatch, When::always},
     {Role::recorder, R, kEnd, When::always},
     {Role::recorder, R, kShip, When::always},  // every run topic: the ship's when there is one
     {Role::recorder, R, kEvent, When::always},

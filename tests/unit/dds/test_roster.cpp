@@ -27,8 +27,8 @@ Member member(Role role, long pid, const std::string& run = "run-1", std::vector
   return m;
 }
 
-constexpr const char* kAir = "landsim/air_data";
-constexpr const char* kControls = "landsim/controls";
+constexpr const char* kAir = "landsim/air_data_batch";
+constexpr const char* kControls = "landsim/controls_batch";
 constexpr const char* kGrant = "landsim/step_grant";
 
 TEST(Member, TravelsInUserDataAndBack) {
@@ -91,9 +91,9 @@ TEST(Roster, PlantsOfDisjointVehiclesBothOwnTheirs) {
   pilot.arrived(id(1), member(Role::plant, 11, "run-1", {1, 2}));
   pilot.arrived(id(2), member(Role::plant, 12, "run-1", {3}));
   pilot.arrived(id(3), member(Role::plant, 13, "run-1", {2}));  // vehicle 2 again
-  EXPECT_EQ(pilot.writer(id(1), "landsim/vehicle_state"), Verdict::accepted);
-  EXPECT_EQ(pilot.writer(id(2), "landsim/vehicle_state"), Verdict::accepted);
-  EXPECT_EQ(pilot.writer(id(3), "landsim/vehicle_state"), Verdict::refused);
+  EXPECT_EQ(pilot.writer(id(1), "landsim/vehicle_state_batch"), Verdict::accepted);
+  EXPECT_EQ(pilot.writer(id(2), "landsim/vehicle_state_batch"), Verdict::accepted);
+  EXPECT_EQ(pilot.writer(id(3), "landsim/vehicle_state_batch"), Verdict::refused);
 }
 
 TEST(Roster, AProcessThatFindsAnOlderClaimantOfItsRoleKnowsItIsTheSecond) {
@@ -144,7 +144,7 @@ TEST(Roster, ARefusedWriterIsNamedOncePerTopic) {
   const auto notices = plant.take_notices();
   ASSERT_EQ(notices.size(), 1u);
   EXPECT_EQ(notices[0].kind, Notice::Kind::refused_writer);
-  EXPECT_NE(notices[0].text().find("landsim/controls"), std::string::npos);
+  EXPECT_NE(notices[0].text().find("landsim/controls_batch"), std::string::npos);
 }
 
 }  // namespace

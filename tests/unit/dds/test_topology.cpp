@@ -45,22 +45,30 @@ TEST(Topology, TheRolesOfARunFollowFromItsScenario) {
 TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOtherRole) {
   const Topology plain = topology_of("default.yaml"), world = topology_of("shared_world.yaml"),
                  ship_landing = topology_of("ship_landing.yaml");
-  const char* state = "landsim/vehicle_state";
-  // The state goes to the orchestrator (progress), the atmosphere, the autopilot, the pilot and the recorder.
+  const char* state = "landsim/vehicle_state_batch";
+  // The states go to the orchestrator (progress), the atmosphere, the autopilot, the pilot and the recorder.
   EXPECT_EQ(plain.peers(Role::plant, W, state),
             (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::plant, W, state),
             (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::atmosphere, R, state), Roles{Role::plant});
   // Controls come from two roles when there is a pilot.
-  EXPECT_EQ(plain.peers(Role::plant, R, "landsim/controls"), Roles{Role::autopilot});
+  EXPECT_EQ(plain.peers(Role::plant, R, "landsim/controls_batch"), Roles{Role::autopilot});
+  EXPECT_EQ(world.roles_on("landsim/controls_batch", W), (Roles{Role::autopilot, Role::pilot}));
+  EXPECT_EQ(world.peers(Role::plant, R, "landsim/controls_batch"), (Roles{Role::autopilot, Role::pilot}));
+  // The per-vehicle topics are the consumers' view of the batches: written, and no process of the run waits for a
+  // reader of them (issue 14, docs/topic-contract.md "Batches").
+  for (const char* view : {"landsim/vehicle_state", "landsim/air_data", "landsim/controls"}) {
+    EXPECT_TRUE(world.roles_on(view, R).empty()) << view;
+    for (Role r : world.roles_on(view, W)) EXPECT_TRUE(world.peers(r, W, view).empty()) << view;
+  }
   EXPECT_EQ(world.roles_on("landsim/controls", W), (Roles{Role::autopilot, Role::pilot}));
-  EXPECT_EQ(world.peers(Role::plant, R, "landsim/controls"), (Roles{Role::autopilot, Role::pilot}));
   // The ship's state: to the autopilot, the pilot and the recorder; the recorder expects none without a ship.
   EXPECT_EQ(world.peers(Role::ship, W, "landsim/ship_state"), (Roles{Role::autopilot, Role::pilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::recorder, R, "landsim/ship_state"), Roles{Role::ship});
   EXPECT_TRUE(plain.peers(Role::recorder, R, "landsim/ship_state").empty());
-  EXPECT_EQ(plain.topics(Role::autopilot, R), (std::vector<std::string>{state, "landsim/air_data", "landsim/step_grant"}));
+  EXPECT_EQ(plain.topics(Role::autopilot, R),
+            (std::vector<std::string>{state, "landsim/air_data_batch", "landsim/step_grant"}));
   // Events: every service writes them, the orchestrator and the recorder read them.
   EXPECT_EQ(plain.peers(Role::plant, W, "landsim/event"), (Roles{Role::orchestrator, Role::recorder}));
   EXPECT_EQ(plain.peers(Role::recorder, W, "landsim/event"), Roles{Role::orchestrator});
@@ -142,16 +150,17 @@ TEST(Readiness, IsReachedWhenEveryEndpointHasMatchedTheOwnersOfItsPeerRoles) {
   roster.arrived(id(4), member(Role::orchestrator, 1));
   roster.arrived(id(5), std::nullopt);                    // a consumer of another vendor
   roster.arrived(id(6), member(Role::recorder, 14));      // a second recorder: refused
-  FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
-      grant("landsim/step_grant", R);
-  const landsim::dds::Readiness atmosphere({&air, &event, &state, &grant}, Role::atmosphere, Topology(), roster);
+  FakeEndpoint air("landsim/air_data_batch", W), event("landsim/event", W), state("landsim/vehicle_state_batch", R),
+      grant("landsim/step_grant", R), view("landsim/air_data", W);
+  // The consumers' view (the per-vehicle air_data) waits for no reader.
+  const landsim::dds::Readiness atmosphere({&air, &event, &state, &grant, &view}, Role::atmosphere, Topology(), roster);
   EXPECT_FALSE(atmosphere.matched());
   air.ids_ = {id(1), id(2), id(5), id(6)};  // four readers, and no recorder of the run among them
   event.ids_ = {id(4), id(3)};
   state.ids_ = {id(1)};
   grant.ids_ = {id(4)};
   EXPECT_FALSE(atmosphere.matched());
-  EXPECT_EQ(atmosphere.waiting_for(), "landsim/air_data: no reader of recorder yet");
+  EXPECT_EQ(atmosphere.waiting_for(), "landsim/air_data_batch: no reader of recorder yet");
   air.ids_.push_back(id(3));
   EXPECT_TRUE(atmosphere.matched());
   EXPECT_EQ(atmosphere.waiting_for(), "");
@@ -175,10 +184,10 @@ TEST(Readiness, PlantsThatSplitTheVehiclesMakeTheirPeersReadyOnlyTogether) {
     for (const auto& f : run.flows())
       if (f.role == *me.role) all.push_back(&endpoints.emplace_back(f.topic, f.direction));
     FakeEndpoint& state = *std::find_if(endpoints.begin(), endpoints.end(), [](const FakeEndpoint& e) {
-      return e.direction_ == R && std::string(e.topic_) == "landsim/vehicle_state";
+      return e.direction_ == R && std::string(e.topic_) == "landsim/vehicle_state_batch";
     });
     const landsim::dds::Readiness r(all, *me.role, run, roster);
-    const auto waits_for_plants = [&] { return r.waiting_for().find("landsim/vehicle_state") != std::string::npos; };
+    const auto waits_for_plants = [&] { return r.waiting_for().find("landsim/vehicle_state_batch") != std::string::npos; };
     state.ids_ = {id(1)};
     EXPECT_TRUE(waits_for_plants()) << r.waiting_for();
     state.ids_ = {id(2)};
@@ -189,8 +198,8 @@ TEST(Readiness, PlantsThatSplitTheVehiclesMakeTheirPeersReadyOnlyTogether) {
 }
 
 TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {
-  FakeEndpoint air("landsim/air_data", W), event("landsim/event", W), state("landsim/vehicle_state", R),
-      grant("landsim/step_grant", R), controls("landsim/controls", W);
+  FakeEndpoint air("landsim/air_data_batch", W), event("landsim/event", W), state("landsim/vehicle_state_batch", R),
+      grant("landsim/step_grant", R), view("landsim/air_data", W), controls("landsim/controls", W);
   const landsim::dds::Roster roster(member(Role::atmosphere, 10));
   const auto message = [&](const std::vector<const landsim::dds::Endpoint*>& endpoints, Role role, const Topology& run) {
     try {
@@ -201,12 +210,13 @@ TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {
     return std::string("accepted");
   };
   // One the table does not give the role.
-  EXPECT_EQ(message({&air, &event, &state, &grant, &controls}, Role::atmosphere, Topology()),
+  EXPECT_EQ(message({&air, &view, &event, &state, &grant, &controls}, Role::atmosphere, Topology()),
             "atmosphere: it writes landsim/controls, which the table does not give the atmosphere (the topology of "
             "libs/dds/src/topology.cpp and the service disagree)");
   // One the table gives the role in this run, and the process lacks: the pilot reads the ship's state.
-  FakeEndpoint pilot_controls("landsim/controls", W), pilot_air("landsim/air_data", R);
-  const std::vector<const landsim::dds::Endpoint*> pilot{&pilot_controls, &event, &state, &pilot_air, &grant};
+  FakeEndpoint pilot_controls("landsim/controls_batch", W), pilot_view("landsim/controls", W),
+      pilot_air("landsim/air_data_batch", R);
+  const std::vector<const landsim::dds::Endpoint*> pilot{&pilot_controls, &pilot_view, &event, &state, &pilot_air, &grant};
   EXPECT_EQ(message(pilot, Role::pilot, Topology({.pilot = true})), "accepted");
   EXPECT_EQ(message(pilot, Role::pilot, Topology({.ship = true, .pilot = true})),
             "pilot: the table says it reads landsim/ship_state in this run, and it has no reader of it (the topology of "

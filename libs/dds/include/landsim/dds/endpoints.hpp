@@ -4,6 +4,8 @@
 // participant's waiters; a service moves the samples out inside its wait predicate (which holds the lock). A
 // reader takes only the run's samples (roster.hpp): one from a participant not discovered yet waits until the
 // roster knows who wrote it; one from a writer the roster refuses is dropped, and a notice names the writer.
+// The lockstep's per-vehicle types travel in batches (issue 14, docs/topic-contract.md "Batches"): a BatchWriter
+// sends one sample a turn with every vehicle's, a BatchReader hands them out one vehicle's at a time.
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -19,6 +21,8 @@
 #include <utility>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "landsim/dds/participant.hpp"
 
@@ -99,16 +103,17 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
   MatchedParticipants peers_;
 };
 
-template <class T>
+// Wire: the topic's type — T itself, or BatchOf<T> (BatchReader), whose items are T.
+template <class T, class Wire = T>
 class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoint {
  public:
   // profile: the data_reader profile of deploy/dds/landsim.xml (the topic's own unless given: `echo`'s best effort).
-  explicit Reader(Participant& p, const char* profile = Topic<T>::profile) : p_(p) {
+  explicit Reader(Participant& p, const char* profile = Topic<Wire>::profile) : p_(p) {
     eprosima::fastdds::dds::DataReaderQos qos = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
     if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("no data_reader profile '") + profile + "' in " + profile_file());
-    reader_ = p.subscriber()->create_datareader(p.template topic<T>(), qos, this);
-    if (!reader_) throw std::runtime_error(std::string("cannot create a reader of ") + Topic<T>::name);
+    reader_ = p.subscriber()->create_datareader(p.template topic<Wire>(), qos, this);
+    if (!reader_) throw std::runtime_error(std::string("cannot create a reader of ") + Topic<Wire>::name);
     p_.attach(this);
   }
   ~Reader() override {
@@ -118,9 +123,10 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
-  // The samples taken so far; only with the participant's lock held (inside Participant::wait_until).
+  // The samples taken so far (a batch's items one by one); only with the participant's lock held (inside
+  // Participant::wait_until).
   std::deque<T>& pending() { return pending_; }
-  const char* topic() const override { return Topic<T>::name; }
+  const char* topic() const override { return Topic<Wire>::name; }
   Direction direction() const override { return Direction::read; }
   int matched() const override { return matched_.load(); }
   int lost() const { return lost_.load(); }
@@ -132,7 +138,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   long refused() const { return refused_.load(); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
-    T sample;
+    Wire sample;
     eprosima::fastdds::dds::SampleInfo info;
     {
       std::lock_guard<std::mutex> lock(p_.mutex());
@@ -141,7 +147,9 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
         ParticipantId id;
         const auto& prefix = info.sample_identity.writer_guid().guidPrefix;
         std::copy(std::begin(prefix.value), std::end(prefix.value), id.begin());
-        take(id, sample);
+        if constexpr (std::is_same_v<Wire, T>) take(id, sample);
+        else
+          for (const T& item : sample.items()) take(id, item);
       }
     }
     p_.notify();
@@ -175,12 +183,12 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   // With the lock held: into pending(), kept until the roster knows the writer, or refused.
   void take(const ParticipantId& writer, const T& sample) {
-    switch (p_.roster().writer(writer, Topic<T>::name)) {
+    switch (p_.roster().writer(writer, Topic<Wire>::name)) {
       case Verdict::accepted: pending_.push_back(sample); break;
       case Verdict::unknown: kept_.emplace_back(writer, sample); break;
       case Verdict::refused:
         ++refused_;
-        p_.roster().refused(writer, Topic<T>::name);
+        p_.roster().refused(writer, Topic<Wire>::name);
         p_.dispatch();
         break;
     }
@@ -191,6 +199,44 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   std::atomic<int> matched_{0}, lost_{0}, not_alive_{0};
   std::atomic<long> refused_{0};
   MatchedParticipants peers_;
+};
+
+// The lockstep's reader of a per-vehicle type: its batch topic, the items in pending() one by one.
+template <class T>
+using BatchReader = Reader<T, typename BatchOf<T>::type>;
+
+// The lockstep's writer of a per-vehicle type (issue 14): write() holds the sample, and the participant sends
+// what is held as one batch sample (kBatchItems at most each) when the service waits again — one sample a turn for
+// every vehicle instead of one a vehicle. Each sample also goes at once to the per-vehicle topic while some reader
+// (a consumer: a Cyclone program, a ROS 2 node) is matched there; no process of the run reads it.
+template <class T>
+class BatchWriter : private Participant::Held {
+ public:
+  explicit BatchWriter(Participant& p) : p_(p), batches_(p), each_(p) { p_.hold(this); }
+  ~BatchWriter() override { p_.release_held(this); }
+  BatchWriter(const BatchWriter&) = delete;
+  BatchWriter& operator=(const BatchWriter&) = delete;
+
+  void write(T& sample) {
+    held_.push_back(sample);
+    if (each_.matched() > 0) each_.write(sample);
+  }
+  // What is held, now (the participant's wait does it).
+  void send() override {
+    for (std::size_t from = 0; from < held_.size(); from += kBatchItems) {
+      const auto first = held_.begin() + static_cast<std::ptrdiff_t>(from);
+      batch_.items().assign(first, first + static_cast<std::ptrdiff_t>(std::min(kBatchItems, held_.size() - from)));
+      batches_.write(batch_);
+    }
+    held_.clear();
+  }
+
+ private:
+  Participant& p_;
+  Writer<typename BatchOf<T>::type> batches_;
+  Writer<T> each_;
+  std::vector<T> held_;
+  typename BatchOf<T>::type batch_;
 };
 
 }  // namespace landsim::dds

@@ -10,6 +10,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -80,6 +81,20 @@ class Participant {
   // The lock the endpoints' stores use (one per participant: the wait's predicate reads them).
   std::mutex& mutex() { return mutex_; }
 
+  // A batch writer (endpoints.hpp) holds what a service writes in one turn of its loop until the service waits
+  // again: wait_until() first sends every held batch (issue 14: one sample a turn for every vehicle). Only from
+  // the thread that waits, as the batch writers are.
+  struct Held {
+    virtual ~Held() = default;
+    virtual void send() = 0;
+  };
+  void hold(Held* h) { held_.push_back(h); }
+  void release_held(Held* h) { held_.erase(std::remove(held_.begin(), held_.end(), h), held_.end()); }
+  // Sends every held batch now (wait_until does; outside the lock, as every write).
+  void send_held() {
+    for (Held* h : held_) h->send();
+  }
+
   // The writers and readers of this participant (each adds itself while it lives), for the readiness checks.
   void attach(const Endpoint* e);
   void detach(const Endpoint* e);
@@ -117,6 +132,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::vector<const Endpoint*> endpoints_;
+  std::vector<Held*> held_;
   const bool keeps_endpoints_;
   std::map<std::string, SeenEndpoint> seen_;
   mutable std::mutex seen_mutex_;

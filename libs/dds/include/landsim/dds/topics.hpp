@@ -9,6 +9,8 @@
 #include "vehiclePubSubTypes.h"
 #include "worldPubSubTypes.h"
 
+#include <cstddef>
+
 namespace landsim::dds {
 
 template <class T>
@@ -34,7 +36,28 @@ LANDSIM_TOPIC(Summary, "landsim/summary", "config");
 LANDSIM_TOPIC(OptimizationRequest, "landsim/optimization_request", "request");
 LANDSIM_TOPIC(OptimizationReply, "landsim/optimization_reply", "request");
 LANDSIM_TOPIC(ServiceLog, "landsim/service_log", "log");
+LANDSIM_TOPIC(VehicleStateBatch, "landsim/vehicle_state_batch", "step");
+LANDSIM_TOPIC(ControlsBatch, "landsim/controls_batch", "step");
+LANDSIM_TOPIC(AirDataBatch, "landsim/air_data_batch", "step");
 
 #undef LANDSIM_TOPIC
+
+// The lockstep's wire form of a per-vehicle type (issue 14, docs/topic-contract.md "Batches"): one sample a writer
+// and turn carrying every vehicle it has; the per-vehicle topic is the consumers' view.
+template <class T>
+struct BatchOf;
+template <>
+struct BatchOf<landsim::msg::VehicleState> {
+  using type = landsim::msg::VehicleStateBatch;
+};
+template <>
+struct BatchOf<landsim::msg::Controls> {
+  using type = landsim::msg::ControlsBatch;
+};
+template <>
+struct BatchOf<landsim::msg::AirData> {
+  using type = landsim::msg::AirDataBatch;
+};
+constexpr std::size_t kBatchItems = 64;  // the IDL's bound of a batch's sequence
 
 }  // namespace landsim::dds
