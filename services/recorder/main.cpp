@@ -186,7 +186,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
       ships[m.step()] = services::ship_of(m);
       sim::CsvRow row;
       row.number(m.step()).number(m.t());
-      for (double p : m.touchdown_point()) row.number(p);
+      for (double c : m.touchdown_point()) row.number(c);
       for (double v : m.velocity()) row.number(v);
       ship_csv.line(row.number(m.course()).number(m.approach_heading()));
     }

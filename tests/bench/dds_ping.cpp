@@ -1,5 +1,6 @@
 // The DDS latency floor of this machine, measured with the run's own runtime, transport and QoS: a ping
-// process writes a VehicleState, a pong process answers each with a Controls; round trips are timed.
+// process writes a VehicleState, a pong process answers each with a Controls, each as the lockstep sends them
+// (a batch of one, endpoints.hpp BatchWriter); round trips are timed.
 // Usage: landsim-dds-ping pong DOMAIN | landsim-dds-ping ping DOMAIN COUNT
 #include <algorithm>
 #include <thread>
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
   landsim::dds::Participant p(domain, landsim::dds::Member::me(mode == "pong" ? Role::autopilot : Role::plant, mode,
                                                                "dds-ping"));
   if (mode == "pong") {
-    landsim::dds::Reader<landsim::msg::VehicleState> in(p);
-    landsim::dds::Writer<landsim::msg::Controls> out(p);
+    landsim::dds::BatchReader<landsim::msg::VehicleState> in(p);
+    landsim::dds::BatchWriter<landsim::msg::Controls> out(p);
     std::deque<landsim::msg::VehicleState> batch;
     while (!landsim::dds::stop_requested()) {
       p.wait_until([&] { return !in.pending().empty(); }, std::chrono::milliseconds(200));
@@ -47,8 +48,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int count = argc > 3 ? std::stoi(argv[3]) : 2000;
-  landsim::dds::Writer<landsim::msg::VehicleState> out(p);
-  landsim::dds::Reader<landsim::msg::Controls> in(p);
+  landsim::dds::BatchWriter<landsim::msg::VehicleState> out(p);
+  landsim::dds::BatchReader<landsim::msg::Controls> in(p);
   if (!p.wait_until([&] { return out.matched() >= 1 && in.matched() >= 1; }, std::chrono::seconds(20))) {
     std::fprintf(stderr, "ping: no pong on domain %d\n", domain);
     return 1;

@@ -198,15 +198,27 @@ void Participant::detach(const Endpoint* e) {
 }
 
 void Participant::notify() {
-  { std::lock_guard<std::mutex> lock(mutex_); }
-  cv_.notify_all();
+  bool wake = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (Waiter* w : waiters_) {
+      try {
+        w->held = w->held || (*w->ready)();
+      } catch (...) {  // met again on the waiter's own thread
+        w->ask_again = true;
+      }
+      wake = wake || w->held || w->ask_again;
+    }
+  }
+  if (wake) cv_.notify_all();
 }
 
 bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout) {
   send_held();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);
-  while (!ready()) {
+  if (ready()) return true;
+  while (true) {
     if (stop_requested()) return false;
     // Wake at least every 100 ms to see a signal (a handler cannot notify a condition variable).
     const auto next = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
@@ -215,11 +227,15 @@ bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::mi
       std::this_thread::sleep_until(std::min(next, std::chrono::steady_clock::now() + poll_));
       lock.lock();
     } else {
-      cv_.wait_until(lock, next);
+      Waiter me{&ready};
+      waiters_.push_back(&me);
+      cv_.wait_until(lock, next, [&] { return me.held || me.ask_again; });
+      waiters_.erase(std::find(waiters_.begin(), waiters_.end(), &me));
+      if (me.held) return true;
     }
-    if (std::chrono::steady_clock::now() >= deadline) return ready();
+    if (ready()) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
   }
-  return true;
 }
 
 }  // namespace landsim::dds

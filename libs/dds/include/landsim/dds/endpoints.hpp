@@ -230,6 +230,8 @@ class BatchWriter : private Participant::Held {
     }
     held_.clear();
   }
+  // The run's readers of the batches (the consumers' view not counted).
+  int matched() const { return batches_.matched(); }
 
  private:
   Participant& p_;

@@ -70,9 +70,13 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
-  // Endpoints call this when data or a match arrives.
+  // Endpoints call this when data or a match arrives: on the middleware's thread, it looks at the predicate of each
+  // thread blocked in wait_until() and wakes only those it now holds for (issue 14: the plant and the autopilot
+  // need two samples a frame each, and a wake-up for the first, only to sleep again, cost some 35 us of CPU).
   void notify();
-  // Waits until ready() holds, a signal asks to stop, or the timeout passes; returns ready().
+  // Waits until ready() holds, a signal asks to stop, or the timeout passes; returns ready(). ready() runs with the
+  // lock held, on this thread or, while this one is blocked, on the thread of the sample that arrived (notify): it
+  // may move samples out of the readers' stores, but neither write nor block. Once it held, it is not asked again.
   bool wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout);
   // From now on wait_until() looks at ready() every `period` instead of at every arrival: for a process outside
   // the lockstep's critical path (the recorder, the orchestrator), whose thread a sample woke up to three times
@@ -138,7 +142,15 @@ class Participant {
   mutable std::mutex seen_mutex_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::chrono::microseconds poll_{0};  // 0: woken by every arrival
+  // A thread blocked in wait_until(): its predicate, whether an arrival found it true, or found it throwing (the
+  // waiter then asks it again on its own thread). Under the lock.
+  struct Waiter {
+    const std::function<bool()>* ready;
+    bool held = false;
+    bool ask_again = false;
+  };
+  std::vector<Waiter*> waiters_;
+  std::chrono::microseconds poll_{0};  // 0: woken by the arrival that makes a waiter's predicate true
 };
 
 }  // namespace landsim::dds
