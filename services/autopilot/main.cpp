@@ -4,6 +4,7 @@
 // desired trajectory (SPEC §13) is landsim-trajopt's answer, asked once: on a runway before the run, over a deck at
 // step 0, in the air over the deck that the ship's state gives.
 #include <algorithm>
+#include <map>
 #include <memory>
 
 #include "control_service.hpp"
@@ -26,20 +27,34 @@ int main(int argc, char** argv) {
   // serves: the endpoints are in the run's topology), created before the process is ready and owned by the vehicles'
   // sources (they go before the participant).
   std::weak_ptr<trajopt::OptimizationClient> shared_client;
-  role.source = [&shared_client](const sim::Scenario& s, const sim::Vehicle& v, landsim::dds::Service& service) {
+  // The runway vehicles' desired trajectories, all asked for when the client is made and awaited one by one as each
+  // vehicle's source is made: trajopt's workers solve them side by side.
+  std::map<int, trajopt::PendingTrajectory> asked;
+  role.source = [&shared_client, &asked, serves = role.serves](const sim::Scenario& s, const sim::Vehicle& v,
+                                                               landsim::dds::Service& service) {
     std::shared_ptr<trajopt::OptimizationClient> client = shared_client.lock();
     const bool run_asks = std::any_of(s.vehicles.begin(), s.vehicles.end(), [](const auto& w) { return w.anthropocentric; });
+    const auto on_runway = [&](const sim::Vehicle& w) { return serves(w) && w.anthropocentric && !w.lands_on_deck(); };
     if (run_asks && !client) {  // the run's topology gives every autopilot trajopt's endpoints
       client = std::make_shared<trajopt::OptimizationClient>(service.participant(),
                                                              trajopt::requester_name(service.participant()));
       shared_client = client;
+      for (const sim::Vehicle* w : services::served_vehicles(s, service.options().vehicles))
+        if (on_runway(*w)) {
+          spdlog::info("landsim-autopilot: asking landsim-trajopt for {}'s desired trajectory", w->name);
+          asked[w->id] = trajopt::send_desired_trajectory_request(*client, w->id, w->nominal_wind, kTrajoptTimeout);
+        }
     }
     const auto ask = [client](const sim::Vehicle& flown) {
       spdlog::info("landsim-autopilot: asking landsim-trajopt for {}'s desired trajectory", flown.name);
       return trajopt::request_desired_trajectory(*client, flown.id, flown.nominal_wind, kTrajoptTimeout);
     };
     std::optional<control::DesiredTrajectory> solved;
-    if (v.anthropocentric && !v.lands_on_deck()) solved = ask(v);
+    if (on_runway(v)) {
+      const auto it = asked.find(v.id);
+      solved = it != asked.end() ? trajopt::await_desired_trajectory(*client, it->second) : ask(v);
+      if (it != asked.end()) asked.erase(it);
+    }
     auto automatic = std::make_shared<sim::AutomaticControls>(
         s, v, [ask, solved](const sim::Vehicle& flown) { return solved ? *solved : ask(flown); });
     return [automatic](const sim::ControlInputs& in) {

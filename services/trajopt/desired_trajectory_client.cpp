@@ -12,27 +12,42 @@
 
 namespace landsim::trajopt {
 
-DesiredTrajectory request_desired_trajectory(OptimizationClient& client, int vehicle, const Eigen::Vector3d& nominal_wind,
-                                             std::chrono::milliseconds timeout) {
-  const std::string what = "desired trajectory of vehicle " + std::to_string(vehicle);
+namespace {
+
+std::string what_of(int vehicle) { return "desired trajectory of vehicle " + std::to_string(vehicle); }
+
+}  // namespace
+
+PendingTrajectory send_desired_trajectory_request(OptimizationClient& client, int vehicle,
+                                                  const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   if (!client.connect(timeout))
-    throw std::runtime_error(what + ": no landsim-trajopt answers on domain " + std::to_string(client.domain()) +
-                             " within " + std::to_string(timeout.count()) + " ms");
+    throw std::runtime_error(what_of(vehicle) + ": no landsim-trajopt answers on domain " +
+                             std::to_string(client.domain()) + " within " + std::to_string(timeout.count()) + " ms");
+  const std::string id = client.send(make_request("desired_trajectory", {{"vehicle", vehicle},
+                                                                         {"nominal_wind_x", nominal_wind.x()},
+                                                                         {"nominal_wind_y", nominal_wind.y()},
+                                                                         {"nominal_wind_z", nominal_wind.z()}}));
+  return {vehicle, id, deadline};
+}
+
+DesiredTrajectory await_desired_trajectory(OptimizationClient& client, const PendingTrajectory& sent) {
   const auto left = std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
-                                                               deadline - std::chrono::steady_clock::now()));
+                                                               sent.deadline - std::chrono::steady_clock::now()));
   Reply r;
   try {
-    r = client.call(make_request("desired_trajectory", {{"vehicle", vehicle},
-                                                        {"nominal_wind_x", nominal_wind.x()},
-                                                        {"nominal_wind_y", nominal_wind.y()},
-                                                        {"nominal_wind_z", nominal_wind.z()}}),
-                    left);
+    r = client.await(sent.id, left);
   } catch (const std::runtime_error& e) {  // no reply in time, or a signal
-    throw std::runtime_error(what + ": " + e.what());
+    throw std::runtime_error(what_of(sent.vehicle) + ": " + e.what());
   }
-  if (r.status() != "ok") throw std::runtime_error(what + ": landsim-trajopt refused: " + r.message().to_string());
+  if (r.status() != "ok")
+    throw std::runtime_error(what_of(sent.vehicle) + ": landsim-trajopt refused: " + r.message().to_string());
   return desired_trajectory_of(r);
+}
+
+DesiredTrajectory request_desired_trajectory(OptimizationClient& client, int vehicle, const Eigen::Vector3d& nominal_wind,
+                                             std::chrono::milliseconds timeout) {
+  return await_desired_trajectory(client, send_desired_trajectory_request(client, vehicle, nominal_wind, timeout));
 }
 
 DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,

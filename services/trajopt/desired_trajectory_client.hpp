@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <chrono>
+#include <string>
 
 #include "landsim/control/desired_trajectory.hpp"
 #include "client.hpp"
@@ -22,6 +23,17 @@ using control::DesiredTrajectory;
 // message, a malformed reply.
 DesiredTrajectory request_desired_trajectory(OptimizationClient& client, int vehicle, const Eigen::Vector3d& nominal_wind,
                                              std::chrono::milliseconds timeout);
+// The same in two halves, so that a service asks for several vehicles at once and trajopt's workers solve them side
+// by side (issue 14: `make demo`'s two were solved one after the other, 2.4 s of its start-up): the request sent
+// (its deadline `timeout` from now), then its answer awaited.
+struct PendingTrajectory {
+  int vehicle;
+  std::string id;
+  std::chrono::steady_clock::time_point deadline;
+};
+PendingTrajectory send_desired_trajectory_request(OptimizationClient& client, int vehicle,
+                                                  const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout);
+DesiredTrajectory await_desired_trajectory(OptimizationClient& client, const PendingTrajectory& sent);
 // The same with a client of its own on the participant, for one request.
 DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
                                              const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout);
