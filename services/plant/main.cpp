@@ -73,7 +73,10 @@ int main(int argc, char** argv) try {
     m.touchdown(touchdown);
     states.write(m);
   };
-  // Something to do: a vehicle to start, a granted state to publish, or a vehicle with its inputs. Only the engaged
+  // Something to do: a vehicle to start, a granted state to publish, or the published vehicles with their inputs —
+  // all of them, so that their next states go out in one batch (issue 14: flying the autopilot's vehicles when its
+  // controls came and the pilot's when his did sent two state batches a frame, and twice the samples downstream; a
+  // vehicle's inputs depend on no other vehicle's state, so waiting for all stalls nothing). Only the engaged
   // source's controls of the step the vehicle is at are taken.
   const auto work = [&] {
     for (auto& a : air.pending())
@@ -84,11 +87,15 @@ int main(int argc, char** argv) try {
         it->second.inputs.put(c.step(), c);
     air.pending().clear();
     controls.pending().clear();
-    for (auto& [id, r] : runs)
-      if (!r.done && ((!r.started && r.inputs.has<landsim::msg::AirData>(-1)) ||
-                      (r.started && !r.published && service.granted() >= r.k) || (r.published && r.inputs.complete(r.k))))
+    bool flyable = false, all_flyable = true;
+    for (auto& [id, r] : runs) {
+      if (r.done) continue;
+      if ((!r.started && r.inputs.has<landsim::msg::AirData>(-1)) || (r.started && !r.published && service.granted() >= r.k))
         return true;
-    return false;
+      if (r.published && r.inputs.complete(r.k)) flyable = true;
+      else if (r.published) all_flyable = false;
+    }
+    return flyable && all_flyable;
   };
   bool all_done = false;
   const auto at_boundary = [&](long boundary) { return services::at_boundary(runs, boundary); };
