@@ -36,7 +36,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Progress {
-  long step = -1;   // the latest state seen
+  long step = -1;   // the last step whose state is out (the plant's Progress)
   bool ended = false;
 };
 
@@ -101,11 +101,12 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   }
   landsim::dds::Participant p(domain, landsim::dds::Member::me(Role::orchestrator, "orchestrator", run_id),
                               {secure, "orchestrator"});
-  // The progress every millisecond, not at every state: well inside the half window of slack a grant leaves.
+  // The plant's progress (services/plant/progress_report.hpp: every few steps, not every state) looked at every
+  // millisecond: well inside the half window of slack a grant leaves.
   p.poll_every(std::chrono::milliseconds(1));
   landsim::dds::Writer<landsim::msg::StepGrant> grants(p);
   landsim::dds::Writer<landsim::msg::RunConfig> config(p);
-  landsim::dds::BatchReader<landsim::msg::VehicleState> states(p);
+  landsim::dds::Reader<landsim::msg::VehicleStep, landsim::msg::Progress> steps(p);
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Reader<landsim::msg::Summary> summaries(p);
@@ -199,14 +200,14 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
       checkpoints.heard(e);
       if (e.kind() == "diverged" && !o.quiet) spdlog::warn("{}", e.text());
     }
-    for (auto& m : states.pending())
+    for (auto& m : steps.pending())
       if (auto it = progress.find(m.vehicle()); it != progress.end()) it->second.step = std::max<long>(it->second.step, m.step());
     for (auto& m : ends.pending())
       if (auto it = progress.find(m.vehicle()); it != progress.end()) it->second.ended = true;
     for (auto& m : summaries.pending()) summary[m.vehicle()] = m;
     if (logs) host_logs->take(logs->pending());
     events.pending().clear();
-    states.pending().clear();
+    steps.pending().clear();
     ends.pending().clear();
     summaries.pending().clear();
   };

@@ -44,6 +44,8 @@ TopicJson to_json(const msg::Controls& m) {
   return j;
 }
 
+TopicJson to_json(const msg::VehicleStep& m) { return {{"vehicle", m.vehicle()}, {"step", m.step()}}; }
+
 TopicJson to_json(const msg::VehicleEnd& m) {
   return {{"vehicle", m.vehicle()}, {"step", m.step()}, {"t", m.t()}, {"reason", m.reason().to_string()},
           {"message", m.message().to_string()}};

@@ -14,6 +14,7 @@ TopicJson to_json(const msg::VehicleState& m);
 TopicJson to_json(const msg::AirData& m);
 TopicJson to_json(const msg::Controls& m);
 TopicJson to_json(const msg::VehicleEnd& m);
+TopicJson to_json(const msg::VehicleStep& m);  // an item of the plant's Progress
 TopicJson to_json(const msg::ShipState& m);
 TopicJson to_json(const msg::Event& m);
 TopicJson to_json(const msg::StepGrant& m);

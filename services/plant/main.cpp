@@ -11,6 +11,7 @@
 #include "checkpoint.hpp"
 #include "landsim/airframe/touchdown.hpp"
 #include "landsim/sim/vehicle_frame.hpp"
+#include "progress_report.hpp"
 #include "vehicle_run.hpp"
 
 using namespace landsim;
@@ -25,6 +26,7 @@ int main(int argc, char** argv) try {
   landsim::dds::BatchReader<landsim::msg::Controls> controls(service.participant());
   landsim::dds::BatchWriter<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::Writer<landsim::msg::VehicleEnd> ends(service.participant());
+  services::ProgressReport progress(service.participant());
   std::map<unsigned, VehicleRun> runs;
   for (const sim::Vehicle* v : services::served_vehicles(s, options.vehicles)) {
     VehicleRun r;
@@ -95,7 +97,7 @@ int main(int argc, char** argv) try {
       if (r.published && r.inputs.complete(r.k)) flyable = true;
       else if (r.published) all_flyable = false;
     }
-    return flyable && all_flyable;
+    return (flyable && all_flyable) || progress.overdue(runs);
   };
   bool all_done = false;
   const auto at_boundary = [&](long boundary) { return services::at_boundary(runs, boundary); };
@@ -157,6 +159,12 @@ int main(int argc, char** argv) try {
         open_frame();  // in the same turn: its state goes out in this turn's batch
       }
     }
+    long granted;
+    {
+      std::lock_guard<std::mutex> lock(service.participant().mutex());
+      granted = service.granted();
+    }
+    progress.after_turn(runs, granted);
   }
   service.wait([] { return false; });  // stay until the run stops: the samples must be acknowledged
   return service.exit_code();

@@ -70,6 +70,7 @@ constexpr const char* kLog = Topic<msg::ServiceLog>::name;
 constexpr const char* kStates = Topic<msg::VehicleStateBatch>::name;
 constexpr const char* kControlsBatch = Topic<msg::ControlsBatch>::name;
 constexpr const char* kAirBatch = Topic<msg::AirDataBatch>::name;
+constexpr const char* kProgress = Topic<msg::Progress>::name;
 
 // The table (DESIGN "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes what"). Every
 // service writes `event` (its ready, and what happens) and reads `step_grant` (the window, and the run's stop):
@@ -77,7 +78,7 @@ constexpr const char* kAirBatch = Topic<msg::AirDataBatch>::name;
 constexpr Row kTable[] = {
     {Role::orchestrator, W, kGrant, When::always},
     {Role::orchestrator, W, kConfig, When::always},
-    {Role::orchestrator, R, kStates, When::always},  // progress
+    {Role::orchestrator, R, kProgress, When::always},  // the window's grants
     {Role::orchestrator, R, kEnd, When::always},
     {Role::orchestrator, R, kEvent, When::always},
     {Role::orchestrator, R, kSummary, When::always},
@@ -85,6 +86,7 @@ constexpr Row kTable[] = {
 
     {Role::plant, W, kStates, When::always},
     {Role::plant, W, kState, When::always},  // the consumers' view
+    {Role::plant, W, kProgress, When::always},
     {Role::plant, W, kEnd, When::always},
     {Role::plant, W, kEvent, When::always},
     {Role::plant, R, kAirBatch, When::always},

@@ -2,6 +2,7 @@
 // reads each topic, and what a process waits for before it is ready.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 
 #include <fstream>
@@ -46,11 +47,15 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   const Topology plain = topology_of("default.yaml"), world = topology_of("shared_world.yaml"),
                  ship_landing = topology_of("ship_landing.yaml");
   const char* state = "landsim/vehicle_state_batch";
-  // The states go to the orchestrator (progress), the atmosphere, the autopilot, the pilot and the recorder.
-  EXPECT_EQ(plain.peers(Role::plant, W, state),
-            (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::recorder}));
+  // The states go to the atmosphere, the autopilot, the pilot and the recorder; the orchestrator follows the plant's
+  // progress instead (issue 14, docs/topic-contract.md "Progress").
+  EXPECT_EQ(plain.peers(Role::plant, W, state), (Roles{Role::atmosphere, Role::autopilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::plant, W, state),
-            (Roles{Role::orchestrator, Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
+            (Roles{Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
+  EXPECT_EQ(world.peers(Role::plant, W, "landsim/progress"), Roles{Role::orchestrator});
+  EXPECT_EQ(world.peers(Role::orchestrator, R, "landsim/progress"), Roles{Role::plant});
+  const auto orchestrator_reads = world.topics(Role::orchestrator, R);
+  EXPECT_EQ(std::count(orchestrator_reads.begin(), orchestrator_reads.end(), std::string(state)), 0);
   EXPECT_EQ(world.peers(Role::atmosphere, R, state), Roles{Role::plant});
   // Controls come from two roles when there is a pilot.
   EXPECT_EQ(plain.peers(Role::plant, R, "landsim/controls_batch"), Roles{Role::autopilot});

@@ -39,6 +39,7 @@ LANDSIM_TOPIC(ServiceLog, "landsim/service_log", "log");
 LANDSIM_TOPIC(VehicleStateBatch, "landsim/vehicle_state_batch", "step");
 LANDSIM_TOPIC(ControlsBatch, "landsim/controls_batch", "step");
 LANDSIM_TOPIC(AirDataBatch, "landsim/air_data_batch", "step");
+LANDSIM_TOPIC(Progress, "landsim/progress", "step");
 
 #undef LANDSIM_TOPIC
 
