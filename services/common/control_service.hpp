@@ -33,7 +33,7 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
   landsim::dds::Service service(options);
   landsim::dds::BatchReader<landsim::msg::VehicleState> states(service.participant());
   landsim::dds::BatchReader<landsim::msg::AirData> air(service.participant());
-  landsim::dds::Reader<landsim::msg::ShipState> ship(service.participant());
+  landsim::dds::BatchReader<landsim::msg::ShipState> ship(service.participant());
   landsim::dds::BatchWriter<landsim::msg::Controls> controls(service.participant());
   std::map<unsigned, SourceChannel> channels;
   for (const sim::Vehicle* v : served_vehicles(scenario, options.vehicles))

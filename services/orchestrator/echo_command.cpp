@@ -64,7 +64,7 @@ int echo(const EchoOptions& o) {
   static const std::map<std::string, Echo> topics{
       batched<msg::VehicleState>(false), batched<msg::AirData>(false), batched<msg::Controls>(false),
       batched<msg::VehicleState>(true), batched<msg::AirData>(true), batched<msg::Controls>(true), entry<msg::VehicleEnd>(),
-      entry<msg::ShipState>(),    entry<msg::Event>(),     entry<msg::StepGrant>(), entry<msg::RunConfig>(),
+      batched<msg::ShipState>(false), batched<msg::ShipState>(true), entry<msg::Event>(),     entry<msg::StepGrant>(), entry<msg::RunConfig>(),
       entry<msg::Summary>(),      entry<msg::ServiceLog>(),
       {dds::Topic<msg::Progress>::name, &echo_topic<msg::VehicleStep, msg::Progress>}};  // the plant's, item by item
   const std::string name = o.topic.rfind("landsim/", 0) == 0 ? o.topic : "landsim/" + o.topic;

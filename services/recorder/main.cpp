@@ -68,7 +68,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   landsim::dds::BatchReader<landsim::msg::AirData> air(p);
   landsim::dds::BatchReader<landsim::msg::Controls> controls(p);
   landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
-  landsim::dds::Reader<landsim::msg::ShipState> ship(p);
+  landsim::dds::BatchReader<landsim::msg::ShipState> ship(p);
   landsim::dds::Reader<landsim::msg::Event> events(p);
   landsim::dds::Writer<landsim::msg::Summary> summary(p);
 

@@ -74,9 +74,10 @@ TEST(Secure, ThePermissionsAreTheTopologysTableSignedByTheCa) {
   EXPECT_EQ(writers["landsim/progress"], (std::set<std::string>{"plant"}));
   EXPECT_EQ(writers["landsim/step_grant"], (std::set<std::string>{"orchestrator"}));
   EXPECT_EQ(writers["landsim/ship_state"], (std::set<std::string>{"ship"}));
+  EXPECT_EQ(writers["landsim/ship_state_batch"], (std::set<std::string>{"ship"}));
   EXPECT_EQ(writers["landsim/service_log"], (std::set<std::string>{"host"}));  // a run over hosts' landsim host
   for (const auto& [topic, ids] : writers) EXPECT_EQ(ids.count("consumer"), 0u) << topic;
-  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 16u);
+  EXPECT_EQ(topics_in(read_file(certificates() + "/consumer/permissions.xml"), "subscribe").size(), 17u);
 }
 
 TEST(Secure, AFolderWithoutTheCertificatesIsRefusedBeforeAnythingStarts) {

@@ -70,6 +70,7 @@ constexpr const char* kLog = Topic<msg::ServiceLog>::name;
 constexpr const char* kStates = Topic<msg::VehicleStateBatch>::name;
 constexpr const char* kControlsBatch = Topic<msg::ControlsBatch>::name;
 constexpr const char* kAirBatch = Topic<msg::AirDataBatch>::name;
+constexpr const char* kShipBatch = Topic<msg::ShipStateBatch>::name;
 constexpr const char* kProgress = Topic<msg::Progress>::name;
 
 // The table (DESIGN "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes what"). Every
@@ -99,7 +100,8 @@ constexpr Row kTable[] = {
     {Role::atmosphere, R, kStates, When::always},
     {Role::atmosphere, R, kGrant, When::always},
 
-    {Role::ship, W, kShip, When::always},
+    {Role::ship, W, kShipBatch, When::always},
+    {Role::ship, W, kShip, When::always},  // the consumers' view
     {Role::ship, W, kEvent, When::always},
     {Role::ship, R, kGrant, When::always},
 
@@ -109,7 +111,7 @@ constexpr Row kTable[] = {
     {Role::autopilot, W, kRequest, When::anthropocentric},  // the desired trajectory, solved once per run
     {Role::autopilot, R, kStates, When::always},
     {Role::autopilot, R, kAirBatch, When::always},
-    {Role::autopilot, R, kShip, When::ship},
+    {Role::autopilot, R, kShipBatch, When::ship},
     {Role::autopilot, R, kReply, When::anthropocentric},
     {Role::autopilot, R, kGrant, When::always},
 
@@ -118,7 +120,7 @@ constexpr Row kTable[] = {
     {Role::pilot, W, kEvent, When::always},
     {Role::pilot, R, kStates, When::always},
     {Role::pilot, R, kAirBatch, When::always},
-    {Role::pilot, R, kShip, When::ship},
+    {Role::pilot, R, kShipBatch, When::ship},
     {Role::pilot, R, kGrant, When::always},
 
     {Role::recorder, W, kSummary, When::always},
@@ -127,7 +129,7 @@ constexpr Row kTable[] = {
     {Role::recorder, R, kAirBatch, When::always},
     {Role::recorder, R, kControlsBatch, When::always},
     {Role::recorder, R, kEnd, When::always},
-    {Role::recorder, R, kShip, When::always},  // every run topic: the ship's when there is one
+    {Role::recorder, R, kShipBatch, When::always},  // every run topic: the ship's when there is one
     {Role::recorder, R, kEvent, When::always},
     {Role::recorder, R, kGrant, When::always},
 

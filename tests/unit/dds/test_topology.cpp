@@ -63,15 +63,15 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(world.peers(Role::plant, R, "landsim/controls_batch"), (Roles{Role::autopilot, Role::pilot}));
   // The per-vehicle topics are the consumers' view of the batches: written, and no process of the run waits for a
   // reader of them (issue 14, docs/topic-contract.md "Batches").
-  for (const char* view : {"landsim/vehicle_state", "landsim/air_data", "landsim/controls"}) {
+  for (const char* view : {"landsim/vehicle_state", "landsim/air_data", "landsim/controls", "landsim/ship_state"}) {
     EXPECT_TRUE(world.roles_on(view, R).empty()) << view;
     for (Role r : world.roles_on(view, W)) EXPECT_TRUE(world.peers(r, W, view).empty()) << view;
   }
   EXPECT_EQ(world.roles_on("landsim/controls", W), (Roles{Role::autopilot, Role::pilot}));
   // The ship's state: to the autopilot, the pilot and the recorder; the recorder expects none without a ship.
-  EXPECT_EQ(world.peers(Role::ship, W, "landsim/ship_state"), (Roles{Role::autopilot, Role::pilot, Role::recorder}));
-  EXPECT_EQ(world.peers(Role::recorder, R, "landsim/ship_state"), Roles{Role::ship});
-  EXPECT_TRUE(plain.peers(Role::recorder, R, "landsim/ship_state").empty());
+  EXPECT_EQ(world.peers(Role::ship, W, "landsim/ship_state_batch"), (Roles{Role::autopilot, Role::pilot, Role::recorder}));
+  EXPECT_EQ(world.peers(Role::recorder, R, "landsim/ship_state_batch"), Roles{Role::ship});
+  EXPECT_TRUE(plain.peers(Role::recorder, R, "landsim/ship_state_batch").empty());
   EXPECT_EQ(plain.topics(Role::autopilot, R),
             (std::vector<std::string>{state, "landsim/air_data_batch", "landsim/step_grant"}));
   // Events: every service writes them, the orchestrator and the recorder read them.
@@ -224,7 +224,7 @@ TEST(Readiness, AnEndpointThatDisagreesWithTheTableIsNamedAtStartUp) {
   const std::vector<const landsim::dds::Endpoint*> pilot{&pilot_controls, &pilot_view, &event, &state, &pilot_air, &grant};
   EXPECT_EQ(message(pilot, Role::pilot, Topology({.pilot = true})), "accepted");
   EXPECT_EQ(message(pilot, Role::pilot, Topology({.ship = true, .pilot = true})),
-            "pilot: the table says it reads landsim/ship_state in this run, and it has no reader of it (the topology of "
+            "pilot: the table says it reads landsim/ship_state_batch in this run, and it has no reader of it (the topology of "
             "libs/dds/src/topology.cpp and the service disagree)");
 }
 

@@ -39,6 +39,7 @@ LANDSIM_TOPIC(ServiceLog, "landsim/service_log", "log");
 LANDSIM_TOPIC(VehicleStateBatch, "landsim/vehicle_state_batch", "step");
 LANDSIM_TOPIC(ControlsBatch, "landsim/controls_batch", "step");
 LANDSIM_TOPIC(AirDataBatch, "landsim/air_data_batch", "step");
+LANDSIM_TOPIC(ShipStateBatch, "landsim/ship_state_batch", "step");
 LANDSIM_TOPIC(Progress, "landsim/progress", "step");
 
 #undef LANDSIM_TOPIC
@@ -58,6 +59,10 @@ struct BatchOf<landsim::msg::Controls> {
 template <>
 struct BatchOf<landsim::msg::AirData> {
   using type = landsim::msg::AirDataBatch;
+};
+template <>
+struct BatchOf<landsim::msg::ShipState> {
+  using type = landsim::msg::ShipStateBatch;
 };
 constexpr std::size_t kBatchItems = 64;  // the IDL's bound of a batch's sequence
 
