@@ -23,7 +23,7 @@ class ProgressReport {
 
   // A report that only time makes due (under the participant's lock: the plant's wait predicate asks it).
   bool overdue(const std::map<unsigned, VehicleRun>& runs) const {
-    return changed(runs) && std::chrono::steady_clock::now() - sent_at_ >= kQuiet;
+    return std::chrono::steady_clock::now() - sent_at_ >= kQuiet && changed(runs);
   }
 
   // After a turn of the plant's loop, `granted` the grant's step_max: the report, when one is due.
@@ -35,8 +35,9 @@ class ProgressReport {
         slowest = std::min(slowest, out_step(r));
         waits = waits || (!r.published && r.k > granted);
       }
-    if (slowest == LONG_MAX || !changed(runs)) return;
+    if (slowest == LONG_MAX) return;
     if (slowest < slowest_sent_ + kEvery && !waits && std::chrono::steady_clock::now() - sent_at_ < kQuiet) return;
+    if (!changed(runs)) return;
     landsim::msg::Progress m;
     for (const auto& [id, r] : runs) {
       if (!flying(r)) continue;

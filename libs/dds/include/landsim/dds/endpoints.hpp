@@ -205,8 +205,8 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
 template <class T>
 using BatchReader = Reader<T, typename BatchOf<T>::type>;
 
-// The lockstep's writer of a per-vehicle type (issue 14): write() holds the sample, and the participant sends
-// what is held as one batch sample (kBatchItems at most each) when the service waits again — one sample a turn for
+// The lockstep's writer of a per-vehicle type (issue 14): write() adds the sample to the batch held, and the
+// participant sends it when the service waits again (a full one, of kBatchItems, at once) — one sample a turn for
 // every vehicle instead of one a vehicle. Each sample also goes at once to the per-vehicle topic while some reader
 // (a consumer: a Cyclone program, a ROS 2 node) is matched there; no process of the run reads it.
 template <class T>
@@ -218,17 +218,15 @@ class BatchWriter : private Participant::Held {
   BatchWriter& operator=(const BatchWriter&) = delete;
 
   void write(T& sample) {
-    held_.push_back(sample);
+    batch_.items().push_back(sample);
     if (each_.matched() > 0) each_.write(sample);
+    if (batch_.items().size() == kBatchItems) send();
   }
   // What is held, now (the participant's wait does it).
   void send() override {
-    for (std::size_t from = 0; from < held_.size(); from += kBatchItems) {
-      const auto first = held_.begin() + static_cast<std::ptrdiff_t>(from);
-      batch_.items().assign(first, first + static_cast<std::ptrdiff_t>(std::min(kBatchItems, held_.size() - from)));
-      batches_.write(batch_);
-    }
-    held_.clear();
+    if (batch_.items().empty()) return;
+    batches_.write(batch_);
+    batch_.items().clear();
   }
   // The run's readers of the batches (the consumers' view not counted).
   int matched() const { return batches_.matched(); }
@@ -237,8 +235,7 @@ class BatchWriter : private Participant::Held {
   Participant& p_;
   Writer<typename BatchOf<T>::type> batches_;
   Writer<T> each_;
-  std::vector<T> held_;
-  typename BatchOf<T>::type batch_;
+  typename BatchOf<T>::type batch_;  // what is held
 };
 
 }  // namespace landsim::dds
