@@ -53,14 +53,17 @@
          resident memory grew 40 MB over a 1200 s run, the ship's was 130 MB (docs/runtime.md). No liveliness lease
          of their own (the default, infinite): a reader asserted its writer's lease at every sample, a wake-up of
          the middleware's event thread a sample, in every process (issue 14, docs/runtime.md "Where a frame's time
-         goes"); a process that stops is found by its participant's lease of 1.5 s. -->
+         goes"); a process that stops is found by its participant's lease of 1.5 s. A write to a full history
+         (unacknowledged samples of a lagging reader) blocks 20 ms, then libs/dds tries again, for a minute; in a
+         turn on arrival it keeps the sample for its service's own thread instead (the middleware's thread must
+         go back to take the acknowledgements: docs/runtime.md "Turns on arrival"). -->
     <data_writer profile_name="step">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos><max_samples>320000</max_samples><max_instances>64</max_instances><max_samples_per_instance>5000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>5</sec></max_blocking_time></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>20000000</nanosec></max_blocking_time></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>

@@ -20,9 +20,9 @@ int main(int argc, char** argv) try {
     services::write_boundary(checkpoints, folder, boundary);
   };
 
+  // Each turn on the arrival of the states that make it (Participant::serve: no wake-up of this thread a hop).
   std::deque<landsim::msg::VehicleState> batch;
-  while (checkpoints.wait([&] { return !states.pending().empty(); }, [](long) { return true; }, write_checkpoint) ||
-         !batch.empty()) {
+  checkpoints.serve([&] { return !states.pending().empty(); }, [](long) { return true; }, write_checkpoint, [&] {
     {
       std::lock_guard<std::mutex> lock(service.participant().mutex());
       batch.swap(states.pending());
@@ -35,7 +35,8 @@ int main(int argc, char** argv) try {
       air.write(m);
     }
     batch.clear();
-  }
+    return true;
+  }, true);
   return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-atmosphere: {}", e.what());

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   services::ControlRole role;
   role.role = sim::ControlRole::kAutopilot;
   role.serves = [](const sim::Vehicle& v) { return services::serves(sim::ControlRole::kAutopilot, v); };
+  // Over a deck, the desired trajectory is asked for at step 0 (from the ship's state then): the step waits.
+  role.waits = [](const sim::Vehicle& v) { return v.anthropocentric && v.lands_on_deck(); };
   // One client of trajopt for the process when the run has an anthropocentric vehicle (whichever vehicles this process
   // serves: the endpoints are in the run's topology), created before the process is ready and owned by the vehicles'
   // sources (they go before the participant).

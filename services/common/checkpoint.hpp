@@ -50,24 +50,38 @@ class Checkpointing {
             const std::function<void(const std::string&, long)>& write) {
     while (true) {
       long due = 0;
-      const bool go = service_.wait([&] {
-        const long k = static_cast<long>(service_.checkpoint());
-        if (enabled() && k > written_ && (!needs_seal_ || service_.checkpoint_sealed()) && at_boundary(k)) {
-          due = k;
-          return true;
-        }
-        return ready();
-      });
+      const bool go = service_.wait([&] { return (due = due_boundary(at_boundary)) != 0 || ready(); });
       if (!go || due == 0) return go;
-      const std::string folder = sim::checkpoint_folder(service_.options().out, due);
-      std::filesystem::create_directories(folder);
-      write(folder, due);
-      written_ = due;
-      service_.checkpointed(due);
+      write_due(due, write);
     }
+  }
+  // Service::serve, the checkpoints as in wait(): a checkpoint due is a turn of its own.
+  void serve(const std::function<bool()>& ready, const std::function<bool(long)>& at_boundary,
+             const std::function<void(const std::string&, long)>& write, const std::function<bool()>& turn,
+             bool on_arrival) {
+    long due = 0;
+    service_.serve([&] { return (due = due_boundary(at_boundary)) != 0 || ready(); },
+                   [&] {
+                     if (due == 0) return turn();
+                     write_due(due, write);
+                     return true;
+                   },
+                   on_arrival);
   }
 
  private:
+  // The boundary K the grants ask for and this service is at (0: none); with the lock held.
+  long due_boundary(const std::function<bool(long)>& at_boundary) const {
+    const long k = static_cast<long>(service_.checkpoint());
+    return enabled() && k > written_ && (!needs_seal_ || service_.checkpoint_sealed()) && at_boundary(k) ? k : 0;
+  }
+  void write_due(long due, const std::function<void(const std::string&, long)>& write) {
+    const std::string folder = sim::checkpoint_folder(service_.options().out, due);
+    std::filesystem::create_directories(folder);
+    write(folder, due);
+    written_ = due;
+    service_.checkpointed(due);
+  }
   landsim::dds::Service& service_;
   bool needs_seal_;
   long written_ = 0;  // the last boundary written (or resumed from)

@@ -40,9 +40,9 @@ class ControlCheckpoints {
     if (journal_) journal_->append(static_cast<int>(vehicle), in);
   }
 
-  // Service::wait, writing the checkpoints asked for once every state before the boundary is answered.
-  bool wait(const std::function<bool()>& ready) {
-    return checkpoints_.wait(
+  // Service::serve, writing the checkpoints asked for once every state before the boundary is answered.
+  void serve(const std::function<bool()>& ready, const std::function<bool()>& turn, bool on_arrival) {
+    checkpoints_.serve(
         ready,
         [&](long boundary) {
           const sim::PlantCheckpoint& plant = checkpoints_.plant(boundary);
@@ -61,7 +61,8 @@ class ControlCheckpoints {
             out.integer("done", c.done);
           }
           out.commit();
-        });
+        },
+        turn, on_arrival);
   }
 
  private:

@@ -24,6 +24,9 @@ struct ControlRole {
   sim::ControlRole role;  // its name is the Controls' source and the process's default name
   std::function<bool(const sim::Vehicle&)> serves;
   std::function<VehicleSource(const sim::Scenario&, const sim::Vehicle&, landsim::dds::Service&)> source;
+  // Whether the vehicle's source may wait for another process inside a step (the autopilot asking landsim-trajopt
+  // over a deck): then the process's turns run on its own thread, never on arrival (Participant::serve).
+  std::function<bool(const sim::Vehicle&)> waits = [](const sim::Vehicle&) { return false; };
 };
 
 inline int run_control_service(int argc, char** argv, const ControlRole& role) try {
@@ -63,7 +66,8 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
       if (ready(c)) return true;
     return false;
   };
-  while (checkpoints.wait(sort_in)) {
+  const bool on_arrival = std::none_of(channels.begin(), channels.end(), [&](const auto& c) { return role.waits(*c.second.v); });
+  checkpoints.serve(sort_in, [&] {
     for (auto& [id, c] : channels) {
       while (true) {
         sim::ControlInputs in;
@@ -95,7 +99,8 @@ inline int run_control_service(int argc, char** argv, const ControlRole& role) t
     for (auto& [id, c] : channels)  // the ship's states no running vehicle needs any more
       if (!c.done) oldest = std::min(oldest, c.next);
     ships.erase(ships.begin(), ships.lower_bound(oldest));
-  }
+    return true;
+  }, on_arrival);
   return service.exit_code();
 } catch (const std::exception& e) {
   spdlog::error("landsim-{}: {}", sim::to_string(role.role), e.what());

@@ -104,7 +104,8 @@ int main(int argc, char** argv) try {
   const auto write_checkpoint = [&](const std::string& folder, long boundary) {
     sim::write_plant_checkpoint(checkpoints.state_file(folder), services::checkpoint_of(runs, boundary));
   };
-  while (!all_done && checkpoints.wait(work, at_boundary, write_checkpoint)) {
+  // Each turn on the arrival of the inputs that make it (Participant::serve: no wake-up of this thread a hop).
+  checkpoints.serve(work, at_boundary, write_checkpoint, [&] {
     all_done = true;
     for (auto& [id, r] : runs) {
       if (r.done) continue;
@@ -165,7 +166,8 @@ int main(int argc, char** argv) try {
       granted = service.granted();
     }
     progress.after_turn(runs, granted);
-  }
+    return !all_done;
+  }, true);
   service.wait([] { return false; });  // stay until the run stops: the samples must be acknowledged
   return service.exit_code();
 } catch (const std::exception& e) {

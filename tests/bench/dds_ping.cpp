@@ -1,6 +1,7 @@
 // The DDS latency floor of this machine, measured with the run's own runtime, transport and QoS: a ping
 // process writes a VehicleState, a pong process answers each with a Controls, each as the lockstep sends them
-// (a batch of one, endpoints.hpp BatchWriter); round trips are timed.
+// (a batch of one, endpoints.hpp BatchWriter; the pong answers on the arrival's thread, as the lockstep's services
+// do: Participant::serve); round trips are timed.
 // Usage: landsim-dds-ping pong DOMAIN | landsim-dds-ping ping DOMAIN COUNT
 #include <algorithm>
 #include <thread>
@@ -31,20 +32,23 @@ int main(int argc, char** argv) {
     landsim::dds::BatchReader<landsim::msg::VehicleState> in(p);
     landsim::dds::BatchWriter<landsim::msg::Controls> out(p);
     std::deque<landsim::msg::VehicleState> batch;
-    while (!landsim::dds::stop_requested()) {
-      p.wait_until([&] { return !in.pending().empty(); }, std::chrono::milliseconds(200));
-      {
-        std::lock_guard<std::mutex> lock(p.mutex());
-        batch.swap(in.pending());
-      }
-      for (auto& s : batch) {
-        landsim::msg::Controls c;
-        c.vehicle(s.vehicle());
-        c.step(s.step());
-        out.write(c);
-      }
-      batch.clear();
-    }
+    // As the lockstep's services answer: on the arrival's thread (Participant::serve).
+    p.serve([&] { return !in.pending().empty(); },
+            [&] {
+              {
+                std::lock_guard<std::mutex> lock(p.mutex());
+                batch.swap(in.pending());
+              }
+              for (auto& s : batch) {
+                landsim::msg::Controls c;
+                c.vehicle(s.vehicle());
+                c.step(s.step());
+                out.write(c);
+              }
+              batch.clear();
+              return true;
+            },
+            true);
     return 0;
   }
   const int count = argc > 3 ? std::stoi(argv[3]) : 2000;

@@ -25,10 +25,12 @@ landsim_unit_test(test_control control/test_holds.cpp control/test_longitudinal_
                   control/test_vertical_guidance.cpp control/test_localizer_capture.cpp
                   control/test_ship_line_guidance.cpp)
 landsim_unit_test(test_stability stability/test_hurwitz.cpp stability/test_ise.cpp stability/test_step_response.cpp)
-# libs/dds: the service topology and readiness (no DDS traffic).
+# libs/dds: the service topology and readiness (no DDS traffic); serve() on a domain of its own (loopback).
 landsim_unit_test(test_topology dds/test_topology.cpp)
 landsim_unit_test(test_roster dds/test_roster.cpp)
 target_link_libraries(test_roster PRIVATE landsim_dds)
+landsim_unit_test(test_serve dds/test_serve.cpp)
+target_link_libraries(test_serve PRIVATE landsim_dds)
 target_link_libraries(test_topology PRIVATE landsim_service_common)
 landsim_unit_test(test_nav nav/test_ils.cpp)
 target_link_libraries(test_nav PRIVATE landsim_nav)

@@ -22,6 +22,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 std::atomic<bool> g_stop{false};
+thread_local bool t_arrival_turn = false;  // this thread runs serve()'s turn for an arrival
 extern "C" void on_signal(int) { g_stop.store(true); }
 }  // namespace
 
@@ -197,8 +198,8 @@ void Participant::detach(const Endpoint* e) {
   endpoints_.erase(std::remove(endpoints_.begin(), endpoints_.end(), e), endpoints_.end());
 }
 
-void Participant::notify() {
-  bool wake = false;
+void Participant::notify(bool arrival) {
+  bool wake = false, turn = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (Waiter* w : waiters_) {
@@ -209,11 +210,122 @@ void Participant::notify() {
       }
       wake = wake || w->held || w->ask_again;
     }
+    // serve()'s loop, when no turn runs: here if this is an arrival (and nothing waits to be sent or to stop),
+    // else on the serving thread.
+    if (Serving* s = serving_; s && !s->busy && !s->finished && !s->due) {
+      try {
+        const bool ready = (*s->ready)();
+        turn = ready && arrival && s->on_arrival && !has_backlog_.load() && !stop_requested() && !t_arrival_turn;
+        s->due = ready && !turn;
+      } catch (...) {
+        s->error = std::current_exception();
+        s->finished = true;
+      }
+      if (turn) s->busy = true;
+      wake = wake || s->due || s->finished;
+    }
   }
   if (wake) cv_.notify_all();
+  if (turn) {
+    t_arrival_turn = true;
+    std::unique_lock<std::mutex> lock(mutex_);
+    run_turns(lock, true);
+    t_arrival_turn = false;
+  }
+}
+
+// With the lock held and the caller's turn (busy) taken: turns while ready() holds (asked, or due: it held just now); on
+// return the lock is held and busy given back. On the middleware's thread it stops when a write was kept back.
+void Participant::run_turns(std::unique_lock<std::mutex>& lock, bool asked) {
+  Serving& s = *serving_;
+  bool go = asked || s.due;  // held once: not asked again (it may have moved the samples it found)
+  while (!s.finished) {
+    if (!t_arrival_turn && has_backlog_.load()) {
+      lock.unlock();
+      flush_backlog();
+      lock.lock();
+    }
+    s.due = false;
+    if (!go) {
+      if (stop_requested() || (t_arrival_turn && has_backlog_.load())) break;
+      try {
+        go = (*s.ready)();
+      } catch (...) {
+        s.error = std::current_exception();
+        s.finished = true;
+        break;
+      }
+      if (!go) break;
+    }
+    go = false;
+    lock.unlock();
+    bool more = false;
+    std::exception_ptr error;
+    try {
+      more = (*s.turn)();
+      send_held();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    if (error) s.error = error;
+    if (error || !more) s.finished = true;
+  }
+  s.busy = false;
+  // The serving thread sleeps: wake it only when it has something to do (its end, a backlog to send).
+  if (t_arrival_turn && (s.finished || has_backlog_.load())) cv_.notify_all();
+}
+
+void Participant::serve(const std::function<bool()>& ready, const std::function<bool()>& turn, bool on_arrival) {
+  if (t_arrival_turn) throw std::logic_error("serve() inside a turn of serve()");
+  send_held();  // what was written before, as wait_until() would
+  Serving s{&ready, &turn, on_arrival, false, false, false, nullptr};
+  std::unique_lock<std::mutex> lock(mutex_);
+  serving_ = &s;
+  while (true) {
+    if (!s.busy) {
+      if (s.finished || stop_requested()) break;
+      s.busy = true;
+      run_turns(lock, false);
+      if (s.finished || stop_requested()) break;
+    }
+    cv_.wait_for(lock, std::chrono::milliseconds(100),
+                 [&] { return !s.busy && (s.finished || s.due || has_backlog_.load()); });
+  }
+  serving_ = nullptr;  // not busy: no turn runs, none starts
+  lock.unlock();
+  flush_backlog();
+  if (s.error) std::rethrow_exception(s.error);
+}
+
+bool Participant::in_arrival_turn() { return t_arrival_turn; }
+
+void Participant::backlogged(Backlog* b) {
+  std::lock_guard<std::mutex> lock(backlog_mutex_);
+  if (std::find(backlog_.begin(), backlog_.end(), b) == backlog_.end()) backlog_.push_back(b);
+  has_backlog_.store(true);
+}
+
+void Participant::release_backlog(Backlog* b) {
+  std::lock_guard<std::mutex> lock(backlog_mutex_);
+  backlog_.erase(std::remove(backlog_.begin(), backlog_.end(), b), backlog_.end());
+  has_backlog_.store(!backlog_.empty());
+}
+
+// On the serving thread, no turn running: what the arrivals' turns kept back, in the order written.
+void Participant::flush_backlog() {
+  std::vector<Backlog*> writers;
+  {
+    std::lock_guard<std::mutex> lock(backlog_mutex_);
+    writers.swap(backlog_);
+    has_backlog_.store(false);
+  }
+  for (Backlog* b : writers) b->flush();
 }
 
 bool Participant::wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout) {
+  // The middleware's thread would wait for what only it can deliver.
+  if (t_arrival_turn) throw std::logic_error("a wait inside a turn on arrival (Participant::serve)");
   send_held();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock<std::mutex> lock(mutex_);

@@ -115,4 +115,15 @@ bool Service::wait(const std::function<bool()>& ready) {
   return result && !stopping();
 }
 
+void Service::serve(const std::function<bool()>& ready, const std::function<bool()>& turn, bool on_arrival) {
+  bool stop = false;  // what ready() found, for the turn it lets run (turns follow their ready() under the lock)
+  participant_.serve(
+      [&] {
+        take_grants();
+        stop = stopping();
+        return stop || ready();
+      },
+      [&] { return !stop && turn(); }, on_arrival);
+}
+
 }  // namespace landsim::dds

@@ -50,7 +50,7 @@ class MatchedParticipants {
 };
 
 template <class T>
-class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoint {
+class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoint, private Participant::Backlog {
  public:
   explicit Writer(Participant& p) : p_(p) {
     eprosima::fastdds::dds::DataWriterQos qos = eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
@@ -61,6 +61,7 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
     p_.attach(this);
   }
   ~Writer() override {
+    p_.release_backlog(this);
     p_.detach(this);
     p_.publisher()->delete_datawriter(writer_);
   }
@@ -68,13 +69,22 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
   Writer& operator=(const Writer&) = delete;
 
   // A full history of unacknowledged samples (a reader that lags, e.g. the recorder) blocks the write for the
-  // profile's max_blocking_time; the writer then tries again — backpressure, not an error — for a minute.
+  // profile's max_blocking_time; the writer then tries again — backpressure, not an error — for a minute. In a
+  // turn on arrival (Participant::serve) it does not try again: the middleware's thread that would wait is the one
+  // that takes the acknowledgements. The sample is kept, with every later one, for the serving thread to send.
   void write(T& sample) {
-    for (int attempt = 0; attempt < 12; ++attempt) {
-      if (writer_->write(&sample)) return;
-      if (stop_requested()) break;
+    if (Participant::in_arrival_turn()) {
+      if (backlog_.empty() && writer_->write(&sample)) return;
+      if (backlog_.empty()) p_.backlogged(this);
+      backlog_.push_back(sample);
+      return;
     }
-    throw std::runtime_error(std::string("write to ") + Topic<T>::name + " failed (no reader took the samples)");
+    flush();
+    send(sample);
+  }
+  // The samples kept back, now (the serving thread; may block).
+  void flush() override {
+    for (; !backlog_.empty(); backlog_.pop_front()) send(backlog_.front());
   }
   // Waits until every matched reader has acknowledged what was written (a stop grant before the process leaves).
   bool acknowledged(std::chrono::milliseconds timeout) {
@@ -97,10 +107,17 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
   }
 
  private:
+  void send(T& sample) {
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+    while (!writer_->write(&sample))
+      if (stop_requested() || std::chrono::steady_clock::now() > give_up)
+        throw std::runtime_error(std::string("write to ") + Topic<T>::name + " failed (no reader took the samples)");
+  }
   Participant& p_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::atomic<int> matched_{0};
   MatchedParticipants peers_;
+  std::deque<T> backlog_;  // written in a turn on arrival, not sent yet
 };
 
 // Wire: the topic's type — T itself, or BatchOf<T> (BatchReader), whose items are T.
@@ -152,7 +169,7 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
           for (const T& item : sample.items()) take(id, item);
       }
     }
-    p_.notify();
+    p_.notify(true);
   }
   void release(const ParticipantId&) override {
     std::deque<std::pair<ParticipantId, T>> kept;

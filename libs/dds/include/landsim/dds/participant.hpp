@@ -11,6 +11,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -73,7 +75,8 @@ class Participant {
   // Endpoints call this when data or a match arrives: on the middleware's thread, it looks at the predicate of each
   // thread blocked in wait_until() and wakes only those it now holds for (issue 14: the plant and the autopilot
   // need two samples a frame each, and a wake-up for the first, only to sleep again, cost some 35 us of CPU).
-  void notify();
+  // arrival: a reader's data (on_data_available), on whose thread serve()'s turn may run.
+  void notify(bool arrival = false);
   // Waits until ready() holds, a signal asks to stop, or the timeout passes; returns ready(). ready() runs with the
   // lock held, on this thread or, while this one is blocked, on the thread of the sample that arrived (notify): it
   // may move samples out of the readers' stores, but neither write nor block. Once it held, it is not asked again.
@@ -84,6 +87,25 @@ class Participant {
   void poll_every(std::chrono::microseconds period) { poll_ = period; }
   // The lock the endpoints' stores use (one per participant: the wait's predicate reads them).
   std::mutex& mutex() { return mutex_; }
+
+  // A service's loop (issue 14, docs/runtime.md "Turns on arrival"): turn() each time ready() holds, until turn()
+  // returns false, ready() or turn() throws (serve() rethrows it) or a signal asks to stop. ready() is a predicate
+  // of wait_until(). With on_arrival, the turn runs on the middleware's thread of the sample that made ready()
+  // true instead of waking this one (a hop of the frame 16-35 us shorter on this machine, landsim-dds-ping); such
+  // a turn must not wait (wait_until() throws there) and what it writes but cannot send at once (a full history)
+  // is sent by this thread (Writer's backlog). Turns never overlap; this thread also runs them when a wake-up
+  // finds ready() true (a match, a timer: every 100 ms). Held batches go out after every turn.
+  void serve(const std::function<bool()>& ready, const std::function<bool()>& turn, bool on_arrival);
+  // Whether this thread is running serve()'s turn for an arrival (a middleware thread: it must not block).
+  static bool in_arrival_turn();
+  // A writer's samples that could not go during an arrival's turn (Writer::write): the serving thread sends them
+  // (flush(), which may block) before it lets another turn run on arrival.
+  struct Backlog {
+    virtual ~Backlog() = default;
+    virtual void flush() = 0;
+  };
+  void backlogged(Backlog* b);
+  void release_backlog(Backlog* b);
 
   // A batch writer (endpoints.hpp) holds what a service writes in one turn of its loop until the service waits
   // again: wait_until() first sends every held batch (issue 14: one sample a turn for every vehicle). Only from
@@ -150,6 +172,21 @@ class Participant {
     bool ask_again = false;
   };
   std::vector<Waiter*> waiters_;
+  // serve()'s loop while it runs (under the lock): whose turn runs (busy), whether a wake-up found ready() true for
+  // the serving thread (due), whether it has ended (finished, with what a turn threw).
+  struct Serving {
+    const std::function<bool()>* ready;
+    const std::function<bool()>* turn;
+    bool on_arrival;
+    bool busy = false, due = false, finished = false;
+    std::exception_ptr error;
+  };
+  Serving* serving_ = nullptr;
+  void run_turns(std::unique_lock<std::mutex>& lock, bool asked);
+  void flush_backlog();
+  std::mutex backlog_mutex_;  // not the participant's: a turn writes without it
+  std::vector<Backlog*> backlog_;
+  std::atomic<bool> has_backlog_{false};
   std::chrono::microseconds poll_{0};  // 0: woken by the arrival that makes a waiter's predicate true
 };
 

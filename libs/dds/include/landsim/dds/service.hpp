@@ -50,6 +50,9 @@ class Service {
   // Waits until ready() holds or the run stops (a stop grant or a signal); returns false when stopping.
   // ready() runs with the participant's lock held: it may move samples out of readers' pending queues.
   bool wait(const std::function<bool()>& ready);
+  // The service's loop (Participant::serve): turn() each time ready() holds, until turn() returns false or the run
+  // stops; with on_arrival, on the middleware's thread of the sample that made it hold (a turn that never waits).
+  void serve(const std::function<bool()>& ready, const std::function<bool()>& turn, bool on_arrival);
   // The latest step_max granted (−1 before the first grant); only with the lock held, i.e. inside wait().
   long long granted() const { return step_max_; }
   bool stopping() const { return stop_ || stop_requested(); }
