@@ -1,7 +1,7 @@
 // The DDS latency floor of this machine, measured with the run's own runtime, transport and QoS: a ping
 // process writes a VehicleState, a pong process answers each with a Controls, each as the lockstep sends them
-// (a batch of one, endpoints.hpp BatchWriter; the pong answers on the arrival's thread, as the lockstep's services
-// do: Participant::serve); round trips are timed.
+// (a batch of one, endpoints.hpp BatchWriter; each answers on the arrival's thread, as the lockstep's services do:
+// Participant::serve); round trips are timed.
 // Usage: landsim-dds-ping pong DOMAIN | landsim-dds-ping ping DOMAIN COUNT
 #include <algorithm>
 #include <thread>
@@ -60,32 +60,44 @@ int main(int argc, char** argv) {
   }
   // 100 warm-up round trips. The pong's writer may match this reader later than this writer matched the pong (over
   // delayed links, by several round trips): until it has, its replies are lost, and warm-up round trips are resent
-  // for up to 20 s.
+  // for up to 20 s. The ping too takes each reply on the arrival's thread and sends the next from there, so that a
+  // round trip is two hops as the lockstep makes them (Participant::serve), neither waking a thread of its own.
   const auto give_up = Clock::now() + std::chrono::seconds(20);
   std::vector<double> rtt;
-  for (int i = -100; i < count; ++i) {
+  int i = -100;  // the round trip in flight (negative: a warm-up one)
+  auto t0 = Clock::now();
+  bool got = false, lost = false;
+  const auto send = [&] {
     landsim::msg::VehicleState s;
     s.vehicle(1);
     s.step(i);
-    const auto t0 = Clock::now();
+    t0 = Clock::now();
     out.write(s);
-    bool got = false;
-    p.wait_until(
-        [&] {
-          for (auto& c : in.pending()) got = got || c.step() == i;
-          in.pending().clear();
-          return got;
-        },
-        std::chrono::seconds(i < 0 ? 1 : 5));
-    if (!got && i < 0 && Clock::now() < give_up) {
-      --i;
-      continue;
-    }
-    if (!got) {
-      std::fprintf(stderr, "ping: round trip %d lost\n", i);
-      return 1;
-    }
-    if (i >= 0) rtt.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  };
+  send();
+  p.serve(
+      [&] {
+        for (auto& c : in.pending()) got = got || c.step() == i;
+        in.pending().clear();
+        return got || Clock::now() - t0 > std::chrono::seconds(i < 0 ? 1 : 5);
+      },
+      [&] {
+        const auto now = Clock::now();
+        if (!got && i < 0 && now < give_up) {
+          send();  // a warm-up reply lost: again
+          return true;
+        }
+        if (!got) return !(lost = true);
+        if (i >= 0) rtt.push_back(std::chrono::duration<double, std::micro>(now - t0).count());
+        got = false;
+        if (++i >= count) return false;
+        send();
+        return true;
+      },
+      true);
+  if (lost || rtt.size() < static_cast<size_t>(count)) {
+    std::fprintf(stderr, "ping: round trip %d lost\n", i);
+    return 1;
   }
   std::sort(rtt.begin(), rtt.end());
   std::printf("dds_round_trip_us p50 %.1f p90 %.1f p99 %.1f (n = %zu)\n", rtt[rtt.size() / 2], rtt[rtt.size() * 9 / 10],
