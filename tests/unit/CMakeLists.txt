@@ -72,6 +72,11 @@ gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
 # report.html and its PNGs; a bad folder is refused. Debian's Python, with python3-matplotlib (deploy/install-deps).
 add_test(NAME CampaignReport COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_campaign_report.py)
 set_tests_properties(CampaignReport PROPERTIES TIMEOUT 300)
+# libs/python/landsim (issue 16, docs/python.md) with pytest (Debian python3-pytest) on run folders it makes with the
+# build's landsim: in process and distributed.
+add_test(NAME Python.Package COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(Python.Package PROPERTIES TIMEOUT 600 ENVIRONMENT
+                     "LANDSIM=$<TARGET_FILE:landsim>;PYTHONPATH=${PROJECT_SOURCE_DIR}/libs/python;PYTHONDONTWRITEBYTECODE=1")
 # services/orchestrator/run_folder.hpp: summary.json and manifest.json by nlohmann-json (issue 16).
 add_executable(test_run_folder_json services/test_run_folder_json.cpp)
 target_include_directories(test_run_folder_json PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)

@@ -1,0 +1,6 @@
+"""landsim's run folders in Python (issue 16, docs/python.md): pure Python on Debian's numpy, pandas and matplotlib."""
+from .run import Run, Vehicle, load_run, read_csv
+from .plot import plot_approach
+from . import units
+
+__all__ = ["Run", "Vehicle", "load_run", "read_csv", "plot_approach", "units"]

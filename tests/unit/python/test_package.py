@@ -1,0 +1,103 @@
+"""libs/python/landsim (issue 16, docs/python.md) against real run folders: a short in-process run and a short
+distributed one of the default scenario, made here by $LANDSIM (ctest gives the build's). load_run must give the
+writers' numbers exactly (each cell parsed by float(), which gives back the double the writer printed)."""
+import csv
+import json
+import math
+import os
+import signal
+import subprocess
+
+import pytest
+
+import landsim
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+SCENARIO = os.path.join(SOURCE, "deploy", "scenarios", "default.yaml")
+
+
+def run_landsim(folder, *extra):
+    """`landsim run` of 3 s of the default scenario into `folder`; its process group is killed if it overruns."""
+    command = [os.environ["LANDSIM"], "run", SCENARIO, "--out", str(folder), "--quiet", "--set", 'end.time="3 s"', *extra]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        out, err = process.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.communicate()
+        pytest.fail(f"{' '.join(command)} did not end in 120 s")
+    assert process.returncode == 0, f"{' '.join(command)}: exit {process.returncode}\n{err.decode()}"
+    return str(folder)
+
+
+@pytest.fixture(scope="module")
+def in_process(tmp_path_factory):
+    return run_landsim(tmp_path_factory.mktemp("in_process"), "--in-process")
+
+
+@pytest.fixture(scope="module")
+def distributed(tmp_path_factory):
+    return run_landsim(tmp_path_factory.mktemp("distributed"))
+
+
+def cells(path):
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def assert_exact(frame, path):
+    """Every numeric cell of `frame` is the double the CSV's text gives, bit for bit."""
+    header, rows = cells(path)
+    assert list(frame.columns) == header
+    assert len(frame) == len(rows)
+    for j, column in enumerate(header):
+        values = frame[column].tolist()
+        if frame[column].dtype.kind not in "fi":
+            continue
+        for i, row in enumerate(rows):
+            expected = float(row[j])
+            got = float(values[i])
+            assert got == expected or (math.isnan(got) and math.isnan(expected)), f"{path} row {i + 2} {column}: {got!r} != {row[j]}"
+
+
+def test_load_run_gives_the_frames_numbers_exactly_with_their_units(in_process):
+    run = landsim.load_run(in_process)
+    assert run.summary is not None and run.manifest["mode"] == "in-process"
+    assert len(run.vehicles) == len(run.manifest["vehicles"]) == 1
+    v = run.vehicle(1)
+    assert v.name == run.manifest["vehicles"][0]["name"]
+    assert len(v.frames) >= 300  # 3 s at 100 Hz
+    assert_exact(v.frames, os.path.join(in_process, "vehicle_1.csv"))
+    u = v.frames.attrs["units"]
+    assert (u["t"], u["Xg"], u["theta"], u["wz1"], u["density"]) == ("s", "m", "rad", "rad/s", "kg/m^3")
+    assert set(u) == set(v.frames.columns)
+
+
+def test_load_run_reads_the_recorders_topic_files_exactly(distributed):
+    run = landsim.load_run(distributed)
+    assert run.manifest["mode"] == "distributed"
+    for name in ("vehicle_state", "air_data", "controls", "events"):
+        assert name in run.topics, f"{name}.csv not read"
+        assert_exact(run.topics[name], os.path.join(distributed, f"{name}.csv"))
+    # The recorder's frames are the topics' samples: the state of every step the frame file has.
+    frames = run.vehicle(1).frames
+    states = run.topics["vehicle_state"]
+    states = states[(states["vehicle"] == 1) & (states["step"] >= 0)].sort_values("step")
+    joined = frames.merge(states, on="step", suffixes=("", "_topic"))
+    assert len(joined) == len(frames)
+    assert (joined["Xg"] == joined["Xg_topic"]).all() and (joined["theta"] == joined["theta_topic"]).all()
+    assert "ready" in set(run.topics["events"]["kind"])
+
+
+def test_a_run_folder_without_a_manifest_is_refused_by_name(tmp_path):
+    with pytest.raises(FileNotFoundError, match=str(tmp_path)):
+        landsim.load_run(str(tmp_path))
+
+
+def test_plot_approach_writes_a_png(in_process, tmp_path):
+    path = tmp_path / "approach.png"
+    landsim.plot_approach(landsim.load_run(in_process), str(path))
+    with open(path, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert path.stat().st_size > 20000
