@@ -8,8 +8,12 @@ import argparse
 import csv
 import math
 import os
+import sys
 
 import matplotlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "libs", "python"))
+import landsim  # noqa: E402  (libs/python/landsim, docs/python.md)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -24,9 +28,8 @@ CAUGHEY_ROOTS = [(-0.5515, 0.6880), (-0.00178, 0.1339), (-0.08066, 0.7433), (-1.
 
 
 def read_run(folder):
-    with open(os.path.join(folder, "vehicle_1.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    frames = landsim.load_run(folder).vehicle(1).frames
+    return {k: frames[k].to_numpy() for k in frames.columns}
 
 
 def approach(run, out):

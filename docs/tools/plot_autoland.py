@@ -2,11 +2,14 @@
 """The automatic landing (docs/autopilot-design.md): side view against the glideslope, top view of the localizer
 capture, and the controls, for in-process runs of deploy/scenarios/autoland*.yaml. `make docs-plots` runs them."""
 import argparse
-import csv
 import math
 import os
+import sys
 
 import matplotlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "libs", "python"))
+import landsim  # noqa: E402  (libs/python/landsim, docs/python.md)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -15,9 +18,8 @@ DEG = 180.0 / math.pi
 
 
 def read(folder):
-    with open(os.path.join(folder, "vehicle_1.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    frames = landsim.load_run(folder).vehicle(1).frames
+    return {k: frames[k].to_numpy() for k in frames.columns}
 
 
 def main():
