@@ -37,10 +37,12 @@ fuzz: fuzz-build
 # --force: a second `make demo` replaces the first one's run folder (docs/runtime.md "The run folder").
 demo: build
 	$(BUILD)/bin/landsim run $(SCENARIO) --out $(OUT) --force
+	@echo "report: $$($(BUILD)/bin/landsim report $(OUT))"
 
 # The landing on the moving deck (docs/ship-landing.md): three variants, the ship service, about 75 s.
 demo-ship: build
 	$(BUILD)/bin/landsim run deploy/scenarios/ship_landing.yaml --out runs/ship_landing --force
+	@echo "report: $$($(BUILD)/bin/landsim report runs/ship_landing)"
 
 bench: build
 	$(BUILD)/tests/bench/bench_plant

@@ -30,8 +30,11 @@ add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_r
 target_link_libraries(landsim PRIVATE landsim_run_folder landsim_sim landsim_campaign CLI11::CLI11 yaml-cpp
                                       spdlog::spdlog ${CMAKE_DL_LIBS})
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}"
-                                   LANDSIM_REPORT_SCRIPT="${CMAKE_SOURCE_DIR}/deploy/report/campaign_report.py")
+                                   LANDSIM_REPORT_SCRIPT="${CMAKE_SOURCE_DIR}/deploy/report/campaign_report.py"
+                                   LANDSIM_PYTHON_DIR="${CMAKE_SOURCE_DIR}/libs/python")
 add_dependencies(landsim landsim_runtime landsim_commit)  # building `landsim` builds what it loads; --version
 target_include_directories(landsim PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # `landsim campaign --slurm` (docs/campaigns.md "On Slurm"): the sbatch scripts and their submission.
 target_sources(landsim PRIVATE campaign_slurm.cpp)
+# `landsim report` and the campaign's report: Debian's Python with libs/python (docs/python.md).
+target_sources(landsim PRIVATE python_command.cpp)

@@ -1,6 +1,5 @@
 #include "campaign_collect.hpp"
 
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include "campaign_folder.hpp"
 #include "campaign_run.hpp"
 #include "campaign_summary.hpp"
+#include "python_command.hpp"
 #include "landsim/sim/table.hpp"
 
 namespace landsim::orchestrator {
@@ -43,17 +43,7 @@ void replace(const fs::path& file, Write write) {
   fs::rename(partial, file);
 }
 
-int run_report(const std::string& dir) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl("/usr/bin/python3", "python3", LANDSIM_REPORT_SCRIPT, dir.c_str(), static_cast<char*>(nullptr));
-    std::perror("landsim campaign: cannot run /usr/bin/python3 for the report");
-    _exit(127);
-  }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) < 0) return 1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
+int run_report(const std::string& dir) { return run_python({LANDSIM_REPORT_SCRIPT, dir}); }
 
 }  // namespace
 

@@ -30,6 +30,7 @@
 #include "run_folder.hpp"
 #include "run_registry.hpp"
 #include "runtime_module.hpp"
+#include "python_command.hpp"
 #include "usage_error.hpp"
 #include "landsim_commit.h"
 
@@ -210,6 +211,9 @@ int main(int argc, char** argv) {
   orchestrator::HostOptions host_options;
   auto* host_cmd = orchestrator::add_host_command(app, host_options);
   auto* runs_cmd = app.add_subcommand("runs", "list the distributed runs alive on this host (domain, progress, folder)");
+  std::string report_dir;
+  auto* report_cmd = app.add_subcommand("report", "write a run folder's report.html with its figures (docs/python.md)");
+  report_cmd->add_option("dir", report_dir, "the run folder")->required()->check(CLI::ExistingDirectory);
   orchestrator::TopicsOptions topics_options;
   auto* topics_cmd = orchestrator::add_topics_command(app, topics_options);
   orchestrator::EchoOptions echo_options;
@@ -259,6 +263,7 @@ int main(int argc, char** argv) {
     if (*host_cmd) return orchestrator::runtime().host(host_options);
     if (*echo_cmd) return orchestrator::runtime().echo(echo_options);
     if (*runs_cmd) return orchestrator::list_runs();
+    if (*report_cmd) return orchestrator::run_python({"-m", "landsim", "report", report_dir}) == 0 ? 0 : 1;
     if (*topics_cmd) return orchestrator::runtime().topics(topics_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);

@@ -165,6 +165,21 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
                    {"involuntary_switches", u.involuntary_switches}};
     j["processes"] = p;
   }
+  // What the touchdowns were judged against (SPEC §15; the scenario's `tolerances:`) and the glide path, for a
+  // reader that draws them (the run's report, libs/python/landsim).
+  const sim::TouchdownTolerances& tol = s.tolerances;
+  Json tolerances;
+  put(tolerances, "threshold_x_m", tol.threshold_x);
+  put(tolerances, "min_past_threshold_m", tol.min_past_threshold);
+  put(tolerances, "max_past_threshold_m", tol.max_past_threshold);
+  put(tolerances, "max_lateral_m", tol.max_lateral);
+  put(tolerances, "max_sink_rate_mps", tol.max_sink);
+  put(tolerances, "min_pitch_deg", tol.min_pitch / deg);
+  put(tolerances, "max_pitch_deg", tol.max_pitch / deg);
+  put(tolerances, "max_bank_deg", tol.max_bank / deg);
+  put(tolerances, "max_heading_error_deg", tol.max_heading_error / deg);
+  j["touchdown_tolerances"] = tolerances;
+  put(j, "glideslope_deg", s.ils.glideslope_angle / deg);
   Json vehicles = Json::array();
   for (const auto& v : r.vehicles) {
     const auto& x = v.last.x;

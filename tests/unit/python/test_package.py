@@ -2,6 +2,7 @@
 distributed one of the default scenario, made here by $LANDSIM (ctest gives the build's). load_run must give the
 writers' numbers exactly (each cell parsed by float(), which gives back the double the writer printed)."""
 import csv
+import html.parser
 import json
 import math
 import os
@@ -101,3 +102,38 @@ def test_plot_approach_writes_a_png(in_process, tmp_path):
     with open(path, "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"
     assert path.stat().st_size > 20000
+
+
+class Page(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.images, self.text = [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.images.append(dict(attrs)["src"])
+
+    def handle_data(self, data):
+        self.text.append(data)
+
+
+def test_landsim_report_writes_a_page_whose_every_image_is_a_png_of_the_folder(distributed):
+    done = subprocess.run([os.environ["LANDSIM"], "report", distributed], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    path = done.stdout.strip()
+    assert path == os.path.join(distributed, "report.html")
+    page = Page()
+    with open(path, encoding="utf-8") as f:
+        page.feed(f.read())
+    assert {"report_approach.png", "report_deviations.png", "report_attitude.png", "report_controls.png"} <= set(page.images)
+    for image in page.images:
+        with open(os.path.join(distributed, image), "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", image
+    summary = json.load(open(os.path.join(distributed, "summary.json")))
+    assert summary["vehicles"][0]["name"] in "".join(page.text)
+
+
+def test_landsim_report_refuses_a_folder_that_is_not_a_run(tmp_path):
+    done = subprocess.run([os.environ["LANDSIM"], "report", str(tmp_path)], capture_output=True, text=True, timeout=60)
+    assert done.returncode != 0
+    assert "no manifest.json" in done.stderr and str(tmp_path) in done.stderr
