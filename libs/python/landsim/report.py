@@ -142,7 +142,11 @@ def write_report(folder):
 <html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>
 <style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:3px 8px}}
 img{{max-width:100%}}figure{{margin:1em 0}}</style></head>
-<body><h1>{html.escape(title)}</h1><p>{html.escape(facts)}</p>{_table(summary)}{images}</body></html>
+<body><h1>{html.escape(title)}</h1><p>{html.escape(facts)}</p>{_table(summary)}{images}
+<script>/* for a headless browser's check: how many images there are and how many loaded */
+window.addEventListener("load", () => {{ const all = Array.from(document.images);
+  document.body.dataset.images = all.length;
+  document.body.dataset.loaded = all.filter(i => i.complete && i.naturalWidth > 0).length; }});</script></body></html>
 """
     path = os.path.join(folder, "report.html")
     with open(path + ".partial", "w", encoding="utf-8") as f:

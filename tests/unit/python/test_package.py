@@ -6,6 +6,7 @@ import html.parser
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 
@@ -137,3 +138,39 @@ def test_landsim_report_refuses_a_folder_that_is_not_a_run(tmp_path):
     done = subprocess.run([os.environ["LANDSIM"], "report", str(tmp_path)], capture_output=True, text=True, timeout=60)
     assert done.returncode != 0
     assert "no manifest.json" in done.stderr and str(tmp_path) in done.stderr
+
+
+def test_the_report_renders_in_headless_chromium_with_every_image_loaded(distributed, tmp_path):
+    """report.html opened by Debian's chromium, headless, in a network namespace of its own with nothing but a loopback
+    (it reaches for no address): the page's own count of loaded images (its load handler) equals its images, and the
+    screenshot is a picture."""
+    done = subprocess.run([os.environ["LANDSIM"], "report", distributed], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    page = "file://" + done.stdout.strip()
+    browser = ["unshare", "--net", "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+               "--disable-background-networking", "--disable-component-update", "--disable-sync",
+               f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000", "--window-size=1280,5000"]
+
+    def chromium(*args):
+        process = subprocess.Popen([*browser, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                   start_new_session=True)
+        try:
+            out, err = process.communicate(timeout=120)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.communicate()
+            pytest.fail("chromium did not end in 120 s")
+        assert process.returncode == 0, err[-2000:]
+        return out
+
+    dom = chromium("--dump-dom", page)
+    images = re.search(r'data-images="(\d+)"', dom)
+    loaded = re.search(r'data-loaded="(\d+)"', dom)
+    assert images and loaded, "the page's load handler did not run: " + dom[-500:]
+    assert int(images.group(1)) >= 4
+    assert loaded.group(1) == images.group(1), f"{loaded.group(1)} of {images.group(1)} images loaded"
+    shot = tmp_path / "report.png"
+    chromium(f"--screenshot={shot}", page)
+    with open(shot, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert shot.stat().st_size > 50000
