@@ -241,9 +241,19 @@ void Participant::run_turns(std::unique_lock<std::mutex>& lock, bool asked) {
   bool go = asked || s.due;  // held once: not asked again (it may have moved the samples it found)
   while (!s.finished) {
     if (!t_arrival_turn && has_backlog_.load()) {
+      std::exception_ptr error;  // a write that failed for a minute: the end of serve(), with it
       lock.unlock();
-      flush_backlog();
+      try {
+        flush_backlog();
+      } catch (...) {
+        error = std::current_exception();
+      }
       lock.lock();
+      if (error) {
+        s.error = error;
+        s.finished = true;
+        break;
+      }
     }
     s.due = false;
     if (!go) {
