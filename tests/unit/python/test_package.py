@@ -1,5 +1,5 @@
-"""libs/python/landsim (issue 16, docs/python.md) against real run folders: a short in-process run and a short
-distributed one of the default scenario, made here by $LANDSIM (ctest gives the build's). load_run must give the
+"""libs/python/landsim (issue 16, docs/python.md) against real run folders: a short in-process run, a short
+distributed one of the default scenario and a two-run campaign, made here by $LANDSIM (ctest gives the build's). load_run must give the
 writers' numbers exactly (each cell parsed by float(), which gives back the double the writer printed)."""
 import csv
 import html.parser
@@ -8,6 +8,7 @@ import math
 import os
 import re
 import signal
+import sqlite3
 import subprocess
 
 import pytest
@@ -19,16 +20,26 @@ SCENARIO = os.path.join(SOURCE, "deploy", "scenarios", "default.yaml")
 
 
 def run_landsim(folder, *extra):
-    """`landsim run` of 3 s of the default scenario into `folder`; its process group is killed if it overruns."""
-    command = [os.environ["LANDSIM"], "run", SCENARIO, "--out", str(folder), "--quiet", "--set", 'end.time="3 s"', *extra]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    """`landsim run` of 3 s of the default scenario into `folder`."""
+    return landsim_command("run", SCENARIO, "--out", str(folder), "--quiet", "--set", 'end.time="3 s"', *extra, folder=folder)
+
+
+def run_grouped(command, timeout=120):
+    """Runs `command`, which must succeed, in a process group of its own that is killed if it overruns; its stdout."""
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
-        out, err = process.communicate(timeout=120)
+        out, err = process.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(process.pid, signal.SIGKILL)
         process.communicate()
-        pytest.fail(f"{' '.join(command)} did not end in 120 s")
-    assert process.returncode == 0, f"{' '.join(command)}: exit {process.returncode}\n{err.decode()}"
+        pytest.fail(f"{' '.join(command)} did not end in {timeout} s")
+    assert process.returncode == 0, f"{' '.join(command)}: exit {process.returncode}\n{err[-2000:]}"
+    return out
+
+
+def landsim_command(*args, folder):
+    """`landsim ARGS…` (see run_grouped); returns `folder`."""
+    run_grouped([os.environ["LANDSIM"], *args])
     return str(folder)
 
 
@@ -151,26 +162,42 @@ def test_the_report_renders_in_headless_chromium_with_every_image_loaded(distrib
                "--disable-background-networking", "--disable-component-update", "--disable-sync",
                f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=10000", "--window-size=1280,5000"]
 
-    def chromium(*args):
-        process = subprocess.Popen([*browser, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                   start_new_session=True)
-        try:
-            out, err = process.communicate(timeout=120)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.communicate()
-            pytest.fail("chromium did not end in 120 s")
-        assert process.returncode == 0, err[-2000:]
-        return out
-
-    dom = chromium("--dump-dom", page)
+    dom = run_grouped([*browser, "--dump-dom", page])
     images = re.search(r'data-images="(\d+)"', dom)
     loaded = re.search(r'data-loaded="(\d+)"', dom)
     assert images and loaded, "the page's load handler did not run: " + dom[-500:]
     assert int(images.group(1)) >= 4
     assert loaded.group(1) == images.group(1), f"{loaded.group(1)} of {images.group(1)} images loaded"
     shot = tmp_path / "report.png"
-    chromium(f"--screenshot={shot}", page)
+    run_grouped([*browser, f"--screenshot={shot}", page])
     with open(shot, "rb") as f:
         assert f.read(8) == b"\x89PNG\r\n\x1a\n"
     assert shot.stat().st_size > 50000
+
+
+@pytest.fixture(scope="module")
+def campaign(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("campaign")
+    return landsim_command("campaign", os.path.join(SOURCE, "deploy", "campaigns", "four_variants.yaml"), "--out", str(folder),
+                           "--runs", "2", "--parallel", "2", "--force", folder=folder)
+
+
+def test_load_campaign_gives_the_tables_as_sqlite_stores_them(campaign):
+    c = landsim.load_campaign(campaign)
+    with sqlite3.connect(os.path.join(campaign, "campaign.db")) as db:
+        cursor = db.execute("select * from runs")
+        columns = [d[0] for d in cursor.description]
+        rows = cursor.fetchall()
+    assert list(c.runs.columns) == columns and len(c.runs) == len(rows) == 2 * 4  # two runs of four variants
+    for i, row in enumerate(rows):
+        for column, stored in zip(columns, row):
+            got = c.runs[column].iloc[i]
+            assert got == stored or (isinstance(stored, float) and math.isnan(stored) and math.isnan(got)), (column, i)
+    assert c.runs.attrs["units"]["sink_rate_mps"] == "m/s" and c.runs.attrs["units"]["pass_all"] == "1"
+    assert c.info["runs"] == "2" and len(c.summary) > 0 and len(c.limits) > 0
+    assert os.path.exists(os.path.join(c.run_folder(1), "scenario.yaml"))
+
+
+def test_a_folder_without_a_campaign_is_refused_by_name(tmp_path):
+    with pytest.raises(FileNotFoundError, match="no campaign.db"):
+        landsim.load_campaign(str(tmp_path))
