@@ -20,8 +20,11 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
+# After the suite, pass or fail, the shared-memory segments and ports of the processes its fault tests killed (Fast DDS
+# cannot remove those of a SIGKILLed process: 2.2 GB of /dev/shm after a day of suites): `fastdds shm clean` removes only
+# segments no live process holds (docs/runtime.md "Behaviour under trouble").
 test: build fuzz-build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS); status=$$?; fastdds shm clean > /dev/null || true; exit $$status
 	ctest --test-dir $(FUZZ_BUILD) --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets (tests/fuzz, docs/scenario-file.md "Fuzzing"): a build of their own with clang, of only the
