@@ -11,6 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .plot import draw_views, glideslope_of  # noqa: E402
 from .run import load_run  # noqa: E402
 
 DEG = 180.0 / math.pi
@@ -42,18 +43,10 @@ def _takeovers(run, vehicle_id):
 def figures(run, out):
     """The report's PNGs in `out`; returns [(file name, caption)]."""
     summary = run.summary or {}
-    slope = summary.get("glideslope_deg", 3.0)
+    slope = glideslope_of(run)
     made = []
     fig, (side, top) = _figure(2, "approach")
-    x_min = 0.0
-    for v in run.vehicles.values():
-        side.plot(v.frames["Xg"], v.frames["Yg"], label=v.name)
-        top.plot(v.frames["Xg"], v.frames["Zg"], label=v.name)
-        x_min = min(x_min, float(v.frames["Xg"].min()))
-    side.plot([x_min, 0.0], [-x_min * math.tan(slope / DEG), 0.0], "k--", lw=0.8, label=f"glideslope {slope:g}°")
-    side.set(xlabel="X, m", ylabel="height, m", title="side view (aim point at X = 0)")
-    top.axhline(0.0, color="k", ls="--", lw=0.8, label="localizer")
-    top.set(xlabel="X, m", ylabel="Z, m", title="top view")
+    draw_views(side, top, run, slope)
     _finish(fig, [side, top], os.path.join(out, "report_approach.png"))
     made.append(("report_approach.png", "Side view against the glideslope and top view against the localizer."))
 
