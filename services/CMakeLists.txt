@@ -12,11 +12,13 @@ target_link_libraries(landsim_service_common INTERFACE landsim_dds landsim_scena
 target_include_directories(landsim_service_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 landsim_service(atmosphere landsim_simulation)
-landsim_service(ship landsim_simulation)
+landsim_service(ship landsim_table)  # --replay: the states of a run's recording (landsim_table: SQLite)
 landsim_service(plant landsim_simulation)
 landsim_service(autopilot landsim_simulation)
 target_link_libraries(landsim-autopilot PRIVATE landsim_trajopt_client)  # the desired trajectory from trajopt
 landsim_service(pilot landsim_simulation)
-landsim_service(recorder landsim_simulation)
+landsim_service(recorder landsim_table)  # the topic recording's SQLite (landsim_table: the simulation and SQLite)
+# The IDL the recording stores beside each type (docs/recording.md), read where the DDS profile is: the source tree.
+target_compile_definitions(landsim-recorder PRIVATE LANDSIM_IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
 add_subdirectory(trajopt)
 add_subdirectory(orchestrator)

@@ -12,6 +12,10 @@
         <!-- room for a window of every vehicle's samples in a port's queue (lost SHM packets wait for a heartbeat) -->
         <segment_size>4194304</segment_size>
         <port_queue_capacity>8192</port_queue_capacity>
+        <!-- a port whose listener died is reopened with a health check that waits this long on the sending thread
+             (the event thread: announcements, lease checks); 1000 ms by default stalled every process when one died
+             (docs/runtime.md "Behaviour under trouble"). Live idle listeners prove themselves every third of it. -->
+        <healthy_check_timeout_ms>250</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>landsim_udp_loopback</transport_id>

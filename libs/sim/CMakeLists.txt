@@ -17,9 +17,10 @@ target_link_libraries(landsim_simulation PUBLIC landsim_scenario PRIVATE Threads
 # … and the studies: flare trials, the anthropocentric desired trajectory (the optimizer), the takeover study.
 add_library(landsim_studies src/flare_trial.cpp src/desired_trajectory.cpp src/takeover_study.cpp)
 target_link_libraries(landsim_studies PUBLIC landsim_simulation landsim_optim)
-# … and the tables of a campaign (issue 13): SQLite (Debian libsqlite3-dev) and CSV.
+# … and the tables of a campaign (issue 13): SQLite (Debian libsqlite3-dev) and CSV; the recording of a run's topics
+# (issue 16: SQLite in rosbag2's layout).
 find_package(SQLite3 REQUIRED)
-add_library(landsim_table src/table.cpp)
+add_library(landsim_table src/table.cpp src/topic_recording.cpp)
 target_link_libraries(landsim_table PUBLIC landsim_simulation PRIVATE SQLite::SQLite3)
 # All of it (the tests, the orchestrator).
 add_library(landsim_sim INTERFACE)

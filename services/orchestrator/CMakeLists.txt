@@ -15,7 +15,7 @@ target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT
 # in-process commands never load Fast DDS (issue 14). -Bsymbolic: the module's calls stay inside it.
 add_library(landsim_runtime MODULE distributed.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
                                    optimize_command.cpp security_command.cpp host_command.cpp deployment.cpp service_logs.cpp
-                                   echo_command.cpp topic_json.cpp topics_command.cpp
+                                   echo_command.cpp topic_json.cpp topics_command.cpp replay_command.cpp
                                    runtime_entry.cpp)
 target_link_libraries(landsim_runtime PRIVATE landsim_run_folder landsim_service_common landsim_sim nlohmann_json::nlohmann_json
                                               landsim_trajopt_client CLI11::CLI11 yaml-cpp)

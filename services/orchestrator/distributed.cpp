@@ -80,12 +80,14 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
     for (const Launch& l : services)
       if (l.elsewhere) elsewhere.push_back(l.role);
   }
+  add_replays(services, o.replay);
   RunCheckpoints checkpoints(s, o, topology);
   checkpoints.add_arguments(services);
   fs::create_directories(o.out);
   const std::string elsewhere_line = elsewhere.empty() ? "none" : names(services, true, " ") + " (" + option + ")";
   std::vector<std::string> manifest{"domain " + std::to_string(domain), "run " + run_id,
                                     "services " + names(services, false, " "), "started elsewhere " + elsewhere_line};
+  for (const auto& r : o.replay) manifest.push_back("replay " + r);
   if (deployment)
     manifest.push_back("deployment " + fs::absolute(o.deployment).string() + " (orchestrator on " +
                        deployment->orchestrator + ")");

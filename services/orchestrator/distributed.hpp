@@ -30,6 +30,8 @@ struct DistributedOptions {
   // A run spread over hosts (docs/deployment.md): this is the file's orchestrator host, whose services and discovery
   // servers the orchestrator starts; the others' are started by `landsim host … --scenario` on theirs. Empty: one host.
   std::string deployment;
+  // SERVICE=RUN_DIR: a recorded run's output of that service stands in for its model (docs/recording.md; the ship).
+  std::vector<std::string> replay;
 };
 
 // Returns the process exit code: 0, 3 (a vehicle diverged), 4 (a service died or the run failed). Throws

@@ -54,6 +54,21 @@ std::vector<Launch> launches(const landsim::dds::Topology& run, const std::vecto
   return all;
 }
 
+void add_replays(std::vector<Launch>& services, const std::vector<std::string>& replays) {
+  for (const std::string& r : replays) {
+    const auto eq = r.find('=');
+    const std::string service = r.substr(0, eq), dir = eq == std::string::npos ? "" : r.substr(eq + 1);
+    if (eq == std::string::npos || dir.empty()) throw UsageError("--replay '" + r + "': give SERVICE=RUN_DIR");
+    if (service != "ship")
+      throw UsageError("--replay " + service + "=…: only the ship's output can stand in from a recording (docs/recording.md)");
+    const auto it = std::find_if(services.begin(), services.end(), [](const Launch& l) { return l.role == Role::ship; });
+    if (it == services.end()) throw UsageError("--replay ship=…: the scenario has no ship");
+    if (!std::filesystem::exists(dir + "/recording.db"))
+      throw UsageError("--replay ship=" + dir + ": '" + dir + "' holds no recording (recording.db)");
+    it->args.insert(it->args.end(), {"--replay", std::filesystem::absolute(dir).lexically_normal().string()});
+  }
+}
+
 void check_secure_folder(const landsim::dds::Topology& run, const std::string& secure) {
   try {
     for (Role role : run.roles()) landsim::dds::security_properties({secure, landsim::dds::role_name(role)});

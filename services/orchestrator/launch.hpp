@@ -33,6 +33,10 @@ std::vector<Launch> launches(const landsim::dds::Topology& run, const std::vecto
                              const std::string& secure = "");
 
 // A secure run's folder holds every file of the run's identities (UsageError naming the first missing one).
+// `--replay SERVICE=RUN_DIR` (docs/recording.md): that service is given the run folder whose recording stands in for
+// its output. UsageError for a service that cannot (all but the ship), one not in the run, or a folder without a
+// recording.
+void add_replays(std::vector<Launch>& services, const std::vector<std::string>& replays);
 void check_secure_folder(const landsim::dds::Topology& run, const std::string& secure);
 
 // The names of the launches started here (or elsewhere), "plant, atmosphere".

@@ -195,6 +195,9 @@ int main(int argc, char** argv) {
                                      "DDS Security: every participant with its role's certificate of this folder, made "
                                      "by deploy/make-certificates (docs/security.md)")
                      ->check(CLI::ExistingDirectory);
+  distributed_only.push_back(run_cmd->add_option("--replay", dist.replay,
+                                                 "SERVICE=RUN_DIR: that run's recording stands in for the service's "
+                                                 "output (the ship; docs/recording.md)"));
   distributed_only.insert(distributed_only.end(), {attach, without, domain, deployment, restart, secure});
   for (CLI::Option* o : distributed_only) o->excludes(in_process_opt);
   attach->needs(domain);
@@ -218,6 +221,8 @@ int main(int argc, char** argv) {
   auto* topics_cmd = orchestrator::add_topics_command(app, topics_options);
   orchestrator::EchoOptions echo_options;
   auto* echo_cmd = orchestrator::add_echo_command(app, echo_options);
+  orchestrator::ReplayOptions replay_options;
+  auto* replay_cmd = orchestrator::add_replay_command(app, replay_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -265,6 +270,7 @@ int main(int argc, char** argv) {
     if (*runs_cmd) return orchestrator::list_runs();
     if (*report_cmd) return orchestrator::run_python({"-m", "landsim", "report", report_dir}) == 0 ? 0 : 1;
     if (*topics_cmd) return orchestrator::runtime().topics(topics_options);
+    if (*replay_cmd) return orchestrator::runtime().replay(replay_options);
     if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);

@@ -3,6 +3,7 @@
 #include "echo_command.hpp"
 #include "host_command.hpp"
 #include "optimize_command.hpp"
+#include "replay_command.hpp"
 #include "resume_command.hpp"
 #include "security_command.hpp"
 #include "topics_command.hpp"
@@ -57,6 +58,19 @@ CLI::App* add_echo_command(CLI::App& app, EchoOptions& o) {
   cmd->add_option("--vehicle", o.vehicle, "this vehicle's samples only")->check(CLI::PositiveNumber);
   cmd->add_option("--every", o.every, "every K-th sample")->check(CLI::PositiveNumber);
   cmd->add_option("--count", o.count, "stop after this many lines")->check(CLI::NonNegativeNumber);
+  return cmd;
+}
+
+CLI::App* add_replay_command(CLI::App& app, ReplayOptions& o) {
+  auto* cmd = app.add_subcommand("replay", "publish a run's recording (RUN_DIR/recording.db) again on its topics "
+                                           "(docs/recording.md)");
+  cmd->add_option("run", o.run, "the run folder")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--domain", o.domain, "the DDS domain id to publish on")->required()->check(CLI::Range(0, 232));
+  cmd->add_option("--rate", o.rate, "pace: 1 as recorded, 2 twice as fast, 0 as fast as the readers take them")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--wait", o.wait, "s to wait for a first reader, and for the readers' acknowledgements at the end")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", o.quiet, "no progress lines");
   return cmd;
 }
 

@@ -8,6 +8,7 @@
 #include "topics_command.hpp"
 #include "host_command.hpp"
 #include "optimize_command.hpp"
+#include "replay_command.hpp"
 #include "resume_command.hpp"
 #include "security_command.hpp"
 
@@ -22,6 +23,7 @@ struct RuntimeModule {
   int (*host)(const HostOptions& o);
   int (*echo)(const EchoOptions& o);
   int (*topics)(const TopicsOptions& o);
+  int (*replay)(const ReplayOptions& o);
 };
 
 // The module, loaded once; throws std::runtime_error naming the file and the loader's reason when it cannot be.

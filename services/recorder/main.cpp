@@ -1,6 +1,7 @@
-// landsim-recorder (DESIGN "Runs"): every topic to CSV (keep-all, reliable), sequence gaps detected and
+// landsim-recorder (DESIGN "Runs"): the run's data topics to CSV (keep-all, reliable), sequence gaps detected and
 // reported, and per vehicle the joined frame file vehicle_<id>.csv — the same rows, bit for bit, that the
-// in-process runner writes — and its Summary at the end.
+// in-process runner writes — and its Summary at the end; every topic of the run, as DDS carried it, into
+// recording.db (topic_recorder.hpp).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -9,6 +10,8 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 #include "landsim/sim/csv_row.hpp"
@@ -16,11 +19,13 @@
 #include "landsim/sim/deck_landing.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 #include "landsim/sim/vehicle_recording.hpp"
+#include "events.h"
+#include "optimization.h"
 #include "recorder_checkpoint.hpp"
 #include "run.h"
 #include "service_scenario.hpp"
-#include "events.h"
 #include "ship.h"
+#include "topic_recorder.hpp"
 
 using namespace landsim;
 
@@ -64,17 +69,40 @@ const char* or_none(const Text& t) {
 int record(landsim::dds::Service& service, const sim::Scenario& s, const std::string& out) {
   auto& p = service.participant();
   p.poll_every(std::chrono::milliseconds(5));  // outside the lockstep: the samples in batches, not a wake-up each
-  landsim::dds::BatchReader<landsim::msg::VehicleState> states(p);
-  landsim::dds::BatchReader<landsim::msg::AirData> air(p);
-  landsim::dds::BatchReader<landsim::msg::Controls> controls(p);
-  landsim::dds::Reader<landsim::msg::VehicleEnd> ends(p);
-  landsim::dds::BatchReader<landsim::msg::ShipState> ship(p);
-  landsim::dds::Reader<landsim::msg::Event> events(p);
-  landsim::dds::Writer<landsim::msg::Summary> summary(p);
-
   const std::string dir = out + "/";
   services::RecorderCheckpoints checkpoints(service, s, dir);  // with --resume: every file cut back to the checkpoint
   const bool append = checkpoints.resuming();
+  // Every reader taps the topic recording from its first sample on (the trim's air, the services' ready events).
+  services::TopicRecorder recording(dir, checkpoints.recorded_messages());
+  using landsim::dds::BatchReader, landsim::dds::Reader, landsim::dds::BatchOf;
+  BatchReader<msg::VehicleState> states(p, recording.tap<msg::VehicleState, BatchOf<msg::VehicleState>::type>());
+  BatchReader<msg::AirData> air(p, recording.tap<msg::AirData, BatchOf<msg::AirData>::type>());
+  BatchReader<msg::Controls> controls(p, recording.tap<msg::Controls, BatchOf<msg::Controls>::type>());
+  Reader<msg::VehicleEnd> ends(p, recording.tap<msg::VehicleEnd>());
+  BatchReader<msg::ShipState> ship(p, recording.tap<msg::ShipState, BatchOf<msg::ShipState>::type>());
+  Reader<msg::Event> events(p, recording.tap<msg::Event>());
+  landsim::dds::Writer<msg::Summary> summary(p);
+  // Read for the topic recording only (docs/recording.md): every topic of the run is in recording.db.
+  const landsim::dds::RunShape shape = services::run_topology(s).shape();
+  Reader<msg::RunConfig> config(p, recording.tap<msg::RunConfig>());
+  Reader<msg::Progress> progress(p, recording.tap<msg::Progress>());
+  std::optional<Reader<msg::OptimizationRequest>> requests;
+  std::optional<Reader<msg::OptimizationReply>> replies;
+  if (shape.anthropocentric)
+    requests.emplace(p, recording.tap<msg::OptimizationRequest>()), replies.emplace(p, recording.tap<msg::OptimizationReply>());
+  std::optional<Reader<msg::ServiceLog>> logs;
+  if (shape.hosts) logs.emplace(p, recording.tap<msg::ServiceLog>());
+  {
+    std::lock_guard<std::mutex> lock(p.mutex());  // the service's reader of grants: none comes before ready
+    service.grants().tap(recording.tap<msg::StepGrant>());
+  }
+  const auto publish = [&](msg::Summary& m) {
+    {
+      std::lock_guard<std::mutex> lock(p.mutex());
+      recording.written(m);
+    }
+    summary.write(m);
+  };
   RawCsv state_csv(dir + "vehicle_state.csv",
                    "vehicle,step,t,Vx1,Vy1,Vz1,wx1,wy1,wz1,psi,theta,gamma,Xg,Yg,Zg,gear_height,climb_rate,touchdown,"
                    "dT_flown,dB_flown,dH_flown,dA_flown,engaged", append);
@@ -99,7 +127,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   for (auto& [id, r] : vehicles)  // those whose run ended before the checkpoint resumed from
     if (r.finished) {
       auto m = services::summary_message(r);
-      summary.write(m);
+      publish(m);
     }
   std::map<long, ship::ShipState> ships;  // by step: the deck's axes of a deck landing's frames
   const auto gap = [&](VehicleRecord& r, const std::string& topic, long step) {
@@ -125,7 +153,11 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     en.swap(ends.pending());
     sh.swap(ship.pending());
     ev.swap(events.pending());
-    return !(st.empty() && ai.empty() && co.empty() && en.empty() && sh.empty() && ev.empty());
+    config.pending().clear(), progress.pending().clear();  // in the recording only
+    if (requests) requests->pending().clear(), replies->pending().clear();
+    if (logs) logs->pending().clear();
+    const bool recorded = recording.take();
+    return recorded || !(st.empty() && ai.empty() && co.empty() && en.empty() && sh.empty() && ev.empty());
   };
   const auto all_finished = [&] {
     for (auto& [id, r] : vehicles)
@@ -140,6 +172,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   const auto flush = [&] {
     for (RawCsv* f : raw) f->flush();
     for (auto& [id, r] : vehicles) r.frames->flush();
+    return recording.store();
   };
   while (checkpoints.wait(take, vehicles, ship_last, files, flush)) {
     for (auto& m : st) {
@@ -226,7 +259,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
         r.finished = true;
         r.result = r.recording->finish(sim::end_reason(r.end->reason().to_string()), r.end->message().to_string());
         auto m = services::summary_message(r);
-        summary.write(m);
+        publish(m);
       }
     }
     // The ship's states no vehicle will join any more (a touchdown state joins with the step before's).
@@ -238,8 +271,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     long last_end = 0;
     for (auto& [id, r] : vehicles)
       if (r.end) last_end = std::max<long>(last_end, r.end->step());
-    for (RawCsv* f : {&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv}) f->flush();
-    for (auto& [id, r] : vehicles) r.frames->flush();
+    flush();
     const bool ship_done = !s.ship || ship_last >= last_end;
     if (!announced && all_finished() && ship_done) {
       service.event(0, -1, 0.0, "recorded", "every vehicle's frames are written");
@@ -247,6 +279,11 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
       announced = true;
     }
   }
+  {
+    std::lock_guard<std::mutex> lock(p.mutex());
+    recording.take();  // what came with the stop
+  }
+  recording.store();
   for (RawCsv* f : {&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv}) f->close();
   for (auto& [id, r] : vehicles) r.frames->close();
   return service.exit_code();
@@ -272,7 +309,7 @@ int main(int argc, char** argv) try {
     // log, on the same full disk, cannot be written.
     spdlog::error("landsim-recorder: {}", e.what());
     service.event(0, -1, 0.0, "write_failed", e.what());
-    service.events_acknowledged(std::chrono::seconds(2));
+    service.events_reach_orchestrator(std::chrono::seconds(5));
     return 1;
   }
 } catch (const std::exception& e) {

@@ -32,6 +32,8 @@ class RecorderCheckpoints {
       std::filesystem::resize_file(dir_ + name, static_cast<std::uintmax_t>(bytes));
   }
   bool resuming() const { return checkpoints_.resuming(); }
+  // The messages of the topic recording a resumed recorder keeps; -1: a new recording.
+  long long recorded_messages() const { return resuming() ? resumed_.recorded_messages : -1; }
   static std::string frames_file(int vehicle) { return "vehicle_" + std::to_string(vehicle) + ".csv"; }
 
   // The vehicles and the ship as at the checkpoint.
@@ -65,14 +67,14 @@ class RecorderCheckpoints {
   }
 
   // Service::wait, writing the checkpoints asked for once everything before the boundary is in; flush() puts
-  // every line taken into the files.
+  // every line and message taken into the files and returns how many messages the topic recording holds.
   bool wait(const std::function<bool()>& ready, const std::map<unsigned, VehicleRecord>& vehicles,
-            const long& ship_last, const std::vector<std::string>& files, const std::function<void()>& flush) {
+            const long& ship_last, const std::vector<std::string>& files, const std::function<long long()>& flush) {
     return checkpoints_.wait(
         ready, [&](long boundary) { return received(boundary, vehicles, ship_last); },
         [&](const std::string& folder, long boundary) {
-          flush();
           sim::RecorderCheckpoint c;
+          c.recorded_messages = flush();
           c.boundary = boundary;
           c.ship_last = ship_last;
           for (const auto& name : files) c.file_bytes[name] = static_cast<long>(std::filesystem::file_size(dir_ + name));

@@ -1,11 +1,14 @@
-// landsim-ship (SPEC §4): the ship's state at every granted step.
+// landsim-ship (SPEC §4): the ship's state at every granted step — the model's, or with --replay a recorded run's
+// (recorded_ship.hpp).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "checkpoint.hpp"
+#include "recorded_ship.hpp"
 #include "service_scenario.hpp"
 
 using namespace landsim;
@@ -15,6 +18,8 @@ int main(int argc, char** argv) try {
   const sim::Scenario scenario = sim::load_scenario(options.scenario);
   if (!scenario.ship) throw std::runtime_error("the scenario has no ship");
   landsim::dds::Service service(options);
+  const std::optional<services::RecordedShip> recorded =
+      options.replay.empty() ? std::nullopt : std::optional<services::RecordedShip>(options.replay);
   landsim::dds::BatchWriter<landsim::msg::ShipState> writer(service.participant());
   service.announce_ready(services::run_topology(scenario));
 
@@ -35,7 +40,7 @@ int main(int argc, char** argv) try {
     // checkpoint's boundary before the boundary is written (the wait above writes it when k reaches it).
     for (; k <= std::min(granted, last); ++k) {
       const double t = static_cast<double>(k) * scenario.frame;
-      auto m = services::ship_message(k, ship::ship_state(*scenario.ship, t));
+      auto m = recorded ? recorded->at(k, t) : services::ship_message(k, ship::ship_state(*scenario.ship, t));
       writer.write(m);
     }
   }

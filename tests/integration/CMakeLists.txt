@@ -35,6 +35,10 @@ add_dependencies(test_swap landsim-pilot landsim-cyclone-autopilot)  # the autop
 landsim_integration_test(test_without test_without.cpp)
 target_link_libraries(test_without PRIVATE landsim_dds)
 add_dependencies(test_interop landsim-cyclone-consumer)
+# Issue 16, docs/recording.md: the recording of every topic, `landsim replay`.
+landsim_integration_test(test_recording test_recording.cpp)
+target_link_libraries(test_recording PRIVATE landsim_dds)
+add_dependencies(test_recording landsim-cyclone-consumer)
 target_link_libraries(test_interop PRIVATE landsim_dds)
 # docs/trajopt.md: the optimizer service and `landsim optimize`.
 landsim_integration_test(test_trajopt test_trajopt.cpp)

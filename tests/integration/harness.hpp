@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "landsim/sim/topic_recording.hpp"
 
 namespace harness {
 
@@ -197,6 +200,16 @@ inline std::size_t expect_received_as_recorded(const std::string& run_dir, const
     }
   }
   return received.empty() ? 0 : received.size() - 1;
+}
+
+// The payloads recording.db holds for `topic` ("landsim/vehicle_state"), sorted (arrival orders differ between runs).
+inline std::vector<std::vector<std::uint8_t>> recorded_payloads(const std::string& run_dir, const std::string& topic) {
+  const std::string file = run_dir + "/recording.db";
+  std::vector<std::vector<std::uint8_t>> out;
+  for (const auto& t : landsim::sim::recorded_topics(file))
+    if (t.name == topic) landsim::sim::for_each_message(file, [&](const landsim::sim::RecordedMessage& m) { out.push_back(m.data); }, t.id);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 // Runs to completion; returns the exit code and fills output.

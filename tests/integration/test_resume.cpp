@@ -50,6 +50,13 @@ void expect_equal_histories(const std::string& whole, const std::string& run) {
     const std::string name = "/" + std::string(topic) + ".csv";
     EXPECT_TRUE(sorted_lines(whole + name) == sorted_lines(run + name)) << name << " differs";
   }
+  // The recording of every topic (docs/recording.md): the same samples of the flight, byte for byte, each once —
+  // the rows recorded after the checkpoint were taken out before the resumed recorder went on.
+  for (const char* topic : {"vehicle_state", "air_data", "controls", "vehicle_end", "ship_state"}) {
+    const auto recorded = recorded_payloads(whole, std::string("landsim/") + topic);
+    EXPECT_EQ(recorded.size() + 1, lines(whole + "/" + topic + ".csv").size()) << topic;
+    EXPECT_TRUE(recorded == recorded_payloads(run, std::string("landsim/") + topic)) << topic << " recorded differs";
+  }
   EXPECT_EQ(summary_figures(whole), summary_figures(run));
   EXPECT_EQ(flight_events(whole), flight_events(run));
   EXPECT_EQ(read_file(run + "/events.csv").find("sequence_gap"), std::string::npos);

@@ -13,6 +13,7 @@
 #include "desired_trajectory_client.hpp"
 #include "desired_trajectory_reply.hpp"
 #include "harness.hpp"
+#include "landsim/dds/cdr.hpp"
 #include "landsim/guidance/min_time_guidance.hpp"
 #include "landsim/sim/desired_trajectory.hpp"
 #include "optimizationPubSubTypes.h"
@@ -295,13 +296,9 @@ TEST(TrajoptOfARun, DesiredTrajectoryOnTheDeckIsTheLibrarysInTheRequestersAir) {
 // The reply's layout through CDR as DDS carries it: every double of every field back exactly; a malformed reply
 // (another program's trajopt) is refused naming the field.
 TEST(DesiredTrajectoryReply, EveryFieldRoundTripsThroughCdrExactly) {
-  landsim::msg::OptimizationReplyPubSubType type;
-  const auto through_cdr = [&](Reply r) {
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&r)());
-    EXPECT_TRUE(type.serialize(&r, &payload));
-    Reply back;
-    EXPECT_TRUE(type.deserialize(&payload, &back));
-    return back;
+  const auto through_cdr = [](const Reply& r) {
+    const auto bytes = landsim::dds::serialized(r);
+    return landsim::dds::deserialized<Reply>(bytes.data(), bytes.size());
   };
   for (int thrust = 0; thrust < 4; ++thrust)
     for (const bool capture : {false, true}) {

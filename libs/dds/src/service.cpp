@@ -4,6 +4,7 @@
 #include <spdlog/cfg/env.h>
 
 #include <iostream>
+#include <thread>
 
 #include "landsim/dds/readiness.hpp"
 
@@ -24,6 +25,9 @@ ServiceOptions parse_service_options(int argc, char** argv, const std::string& r
   app.add_option("--resume", o.resume, "start from this checkpoint folder (RUN/checkpoints/K)")->check(CLI::ExistingDirectory);
   app.add_option("--secure", o.secure, "DDS Security with this role's certificate of the folder (docs/security.md)")
       ->check(CLI::ExistingDirectory);
+  if (o.role == Role::ship)
+    app.add_option("--replay", o.replay, "publish the ship's states recorded in this run folder's recording.db")
+        ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,14 +47,31 @@ Service::Service(const ServiceOptions& options)
   participant_.watch([this](const Notice& n) { on_notice(n); });
 }
 
+void Service::leave(int code, const std::string& why) {
+  if (stop_ || exit_code_) return;  // the run has ended (a stop grant), or we leave already
+  std::cerr << options_.name << ": " << why << "; leaving" << std::endl;
+  stop_reason_ = why;
+  exit_code_ = code;
+  request_stop();
+}
+
+void Service::watch_orchestrator() {
+  const auto o = participant_.roster().owner(Role::orchestrator);
+  if (!o || o->pid == orchestrator_watched_) return;
+  orchestrator_watched_ = o->pid;
+  orchestrator_watch_.watch(*o, "landsim", [this, who = o->describe()] {
+    // A stop grant written just before its end may still be on its way: it, not the end, says how the run ended.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    {
+      std::lock_guard<std::mutex> lock(participant_.mutex());
+      take_grants();
+      leave(5, "the run's orchestrator is gone: " + who + " ended");
+    }
+    participant_.notify();
+  });
+}
+
 void Service::on_notice(const Notice& n) {
-  const auto leave = [&](int code, const std::string& why) {
-    if (stop_ || exit_code_) return;  // the run has ended (a stop grant), or we leave already
-    std::cerr << options_.name << ": " << why << "; leaving" << std::endl;
-    stop_reason_ = why;
-    exit_code_ = code;
-    request_stop();
-  };
   const bool me = n.who.pid == participant_.roster().me().pid && n.who.since == participant_.roster().me().since;
   if (n.kind == Notice::Kind::duplicate && me)
     leave(6, "another process owns this role in the run: " + n.owner.describe());
@@ -73,6 +94,17 @@ void Service::event(unsigned vehicle, long long step, double t, const std::strin
   events_.write(e);
 }
 
+bool Service::events_reach_orchestrator(std::chrono::milliseconds timeout) {
+  const bool matched = participant_.wait_until(
+      [&] {
+        for (const auto& id : events_.matched_participants())
+          if (participant_.roster().owns(id, Role::orchestrator)) return true;
+        return false;
+      },
+      timeout);
+  return matched && events_.acknowledged(timeout);
+}
+
 void Service::announce_ready(const Topology& run) {
   const Readiness readiness(participant_.endpoints(), options_.role, run, participant_.roster());
   const auto matched = [&] {
@@ -90,6 +122,7 @@ void Service::announce_ready(const Topology& run) {
 }
 
 void Service::take_grants() {
+  watch_orchestrator();
   for (const auto& g : grants_.pending()) {
     step_max_ = std::max<long long>(step_max_, g.step_max());
     checkpoint_ = g.checkpoint();

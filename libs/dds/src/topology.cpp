@@ -132,6 +132,12 @@ constexpr Row kTable[] = {
     {Role::recorder, R, kShipBatch, When::always},  // every run topic: the ship's when there is one
     {Role::recorder, R, kEvent, When::always},
     {Role::recorder, R, kGrant, When::always},
+    // … and for the recording of every topic (docs/recording.md):
+    {Role::recorder, R, kConfig, When::always},
+    {Role::recorder, R, kProgress, When::always},
+    {Role::recorder, R, kRequest, When::anthropocentric},
+    {Role::recorder, R, kReply, When::anthropocentric},
+    {Role::recorder, R, kLog, When::hosts},
 
     {Role::trajopt, W, kReply, When::always},
     {Role::trajopt, W, kEvent, When::always},

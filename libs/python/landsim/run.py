@@ -25,6 +25,11 @@ class Run:
     vehicles: dict = field(default_factory=dict)  # id -> Vehicle
     topics: dict = field(default_factory=dict)  # the recorder's files of a distributed run: name -> DataFrame
 
+    def recording(self):
+        """recording.db's topics decoded (landsim.recording.load_recording): {topic name: DataFrame}."""
+        from .recording import load_recording
+        return load_recording(self.folder)
+
     def vehicle(self, name_or_id):
         for v in self.vehicles.values():
             if name_or_id in (v.id, v.name):

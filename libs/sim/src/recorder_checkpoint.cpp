@@ -109,6 +109,7 @@ void write_recorder_checkpoint(const std::string& path, const RecorderCheckpoint
     out.integer("bytes", bytes);
   }
   out.integer("ship_last", c.ship_last);
+  out.integer("recorded_messages", c.recorded_messages);
   out.integer("vehicles", static_cast<long long>(c.vehicles.size()));
   for (const auto& v : c.vehicles) {
     out.integer("vehicle", v.vehicle);
@@ -134,6 +135,7 @@ RecorderCheckpoint read_recorder_checkpoint(const std::string& path) {
     c.file_bytes[name] = in.integer("bytes");
   }
   c.ship_last = in.integer("ship_last");
+  c.recorded_messages = in.integer("recorded_messages");
   for (long long n = in.integer("vehicles"), i = 0; i < n; ++i) {
     RecorderVehicleCheckpoint v;
     v.vehicle = static_cast<int>(in.integer("vehicle"));

@@ -1,13 +1,12 @@
 // campaign design "Generic table": the SQLite and CSV writers of sim::Table (table.hpp).
 #include "landsim/sim/table.hpp"
 
-#include <sqlite3.h>
-
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
 #include "landsim/sim/output_file.hpp"
+#include "sqlite_connection.hpp"
 
 namespace landsim::sim {
 
@@ -19,45 +18,6 @@ std::string quoted(const std::string& text) {
   for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
-
-struct CloseDatabase {
-  void operator()(sqlite3* db) const { sqlite3_close(db); }
-};
-struct FinalizeStatement {
-  void operator()(sqlite3_stmt* s) const { sqlite3_finalize(s); }
-};
-using Database = std::unique_ptr<sqlite3, CloseDatabase>;
-using Statement = std::unique_ptr<sqlite3_stmt, FinalizeStatement>;
-
-// One open database file; every failure a runtime_error naming the file and SQLite's message.
-class Connection {
- public:
-  Connection(const std::string& file, int flags) : file_(file) {
-    sqlite3* db = nullptr;
-    const int rc = sqlite3_open_v2(file.c_str(), &db, flags, nullptr);
-    db_.reset(db);
-    if (rc != SQLITE_OK) fail(db ? sqlite3_errmsg(db) : sqlite3_errstr(rc));
-    sqlite3_busy_timeout(db, 10000);
-  }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw std::runtime_error("SQLite database '" + file_ + "': " + message);
-  }
-  void check(int rc) const {
-    if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW) fail(sqlite3_errmsg(db_.get()));
-  }
-  void execute(const std::string& sql) const { check(sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, nullptr)); }
-  void rollback() const noexcept { sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr); }
-  Statement prepare(const std::string& sql) const {
-    sqlite3_stmt* s = nullptr;
-    check(sqlite3_prepare_v2(db_.get(), sql.c_str(), -1, &s, nullptr));
-    return Statement(s);
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-  Database db_;
-};
 
 // The declared type of column j (table.hpp: INTEGER, TEXT, or none so that a double keeps -0.0).
 std::string declared_type(const Table& t, std::size_t j) {

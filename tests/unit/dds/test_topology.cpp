@@ -52,7 +52,8 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(plain.peers(Role::plant, W, state), (Roles{Role::atmosphere, Role::autopilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::plant, W, state),
             (Roles{Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
-  EXPECT_EQ(world.peers(Role::plant, W, "landsim/progress"), Roles{Role::orchestrator});
+  // (and the recorder keeps it, with every other topic: docs/recording.md)
+  EXPECT_EQ(world.peers(Role::plant, W, "landsim/progress"), (Roles{Role::orchestrator, Role::recorder}));
   EXPECT_EQ(world.peers(Role::orchestrator, R, "landsim/progress"), Roles{Role::plant});
   const auto orchestrator_reads = world.topics(Role::orchestrator, R);
   EXPECT_EQ(std::count(orchestrator_reads.begin(), orchestrator_reads.end(), std::string(state)), 0);
@@ -86,8 +87,10 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(plain.peers(Role::orchestrator, R, "landsim/summary"), Roles{Role::recorder});
   // The optimizer's requests, in a run with an anthropocentric vehicle only.
   EXPECT_EQ(ship_landing.peers(Role::trajopt, R, "landsim/optimization_request"), Roles{Role::autopilot});
-  EXPECT_EQ(ship_landing.peers(Role::autopilot, W, "landsim/optimization_request"), Roles{Role::trajopt});
+  // (the recorder keeps both, with every other topic: docs/recording.md)
+  EXPECT_EQ(ship_landing.peers(Role::autopilot, W, "landsim/optimization_request"), (Roles{Role::recorder, Role::trajopt}));
   EXPECT_EQ(ship_landing.peers(Role::autopilot, R, "landsim/optimization_reply"), Roles{Role::trajopt});
+  EXPECT_EQ(ship_landing.peers(Role::trajopt, W, "landsim/optimization_reply"), (Roles{Role::autopilot, Role::recorder}));
   EXPECT_TRUE(world.roles_on("landsim/optimization_request", W).empty());
 }
 

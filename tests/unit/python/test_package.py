@@ -103,6 +103,44 @@ def test_load_run_reads_the_recorders_topic_files_exactly(distributed):
     assert "ready" in set(run.topics["events"]["kind"])
 
 
+def test_the_recording_decodes_by_its_own_idl_to_the_recorders_rows_exactly(distributed):
+    """recording.db (docs/recording.md) read with the IDL it holds: every topic decodes, every payload to its last
+    byte, and the states are the rows of vehicle_state.csv, double for double."""
+    run = landsim.load_run(distributed)
+    recording = run.recording()
+    for name in ("landsim/vehicle_state", "landsim/air_data", "landsim/controls", "landsim/event", "landsim/step_grant",
+                 "landsim/run_config", "landsim/summary", "landsim/progress", "landsim/vehicle_end"):
+        assert name in recording and len(recording[name]) > 0, name
+    decoded = recording["landsim/vehicle_state"].drop(columns=["timestamp"])
+    csv_rows = run.topics["vehicle_state"]
+    assert len(decoded) == len(csv_rows)
+    key = lambda frame: frame.sort_values(list(frame.columns[:3]) + [frame.columns[17]]).reset_index(drop=True)
+    a, b = key(decoded), key(csv_rows)
+    for j in range(len(a.columns) - 1):  # by position: the CSV names the state x Vx1…Zg, the IDL x[0]…x[11]
+        got, expected = a.iloc[:, j].astype(float).tolist(), b.iloc[:, j].astype(float).tolist()
+        assert got == expected, f"column {a.columns[j]} / {b.columns[j]}"
+    assert [e or "none" for e in a.iloc[:, -1]] == b.iloc[:, -1].tolist()  # the CSV's "none": no source (the trim)
+    assert recording["landsim/run_config"]["run_id"].iloc[0] == run.manifest["run"]
+    assert (recording["landsim/vehicle_state"]["timestamp"] > 1.7e18).all()
+
+
+def test_a_payload_that_disagrees_with_its_idl_is_refused():
+    from landsim.recording import decode, parse_idl
+    structs = parse_idl("module m { struct S { @key unsigned long a; double x[2]; string<8> s; }; };")
+    good = bytes([0, 1, 0, 0]) + (7).to_bytes(4, "little") + bytes(4) + struct_doubles(1.5, -0.0) + \
+        (3).to_bytes(4, "little") + b"hi\0" + bytes(1)
+    assert decode(good, "m::S", structs) == {"a": 7, "x": [1.5, -0.0], "s": "hi"}
+    with pytest.raises(ValueError, match="bytes after the sample"):
+        decode(good + bytes(8), "m::S", structs)
+    with pytest.raises(ValueError, match="not a plain CDR payload"):
+        decode(bytes([0, 7, 0, 0]) + good[4:], "m::S", structs)
+
+
+def struct_doubles(*values):
+    import struct
+    return struct.pack("<" + "d" * len(values), *values)
+
+
 def test_a_run_folder_without_a_manifest_is_refused_by_name(tmp_path):
     with pytest.raises(FileNotFoundError, match=str(tmp_path)):
         landsim.load_run(str(tmp_path))

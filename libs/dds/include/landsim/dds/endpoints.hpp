@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <map>
 #include <utility>
 #include <stdexcept>
@@ -124,8 +125,13 @@ class Writer : public eprosima::fastdds::dds::DataWriterListener, public Endpoin
 template <class T, class Wire = T>
 class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoint {
  public:
+  // Called with the lock held for every sample accepted (a batch's items one by one), in the order they go into
+  // pending(), with the writer's source timestamp (ns since the epoch): the recorder's recording of the topic.
+  using Tap = std::function<void(const T&, long long)>;
+  // With a tap from the first sample on.
+  Reader(Participant& p, Tap tap) : Reader(p, Topic<Wire>::profile, std::move(tap)) {}
   // profile: the data_reader profile of deploy/dds/landsim.xml (the topic's own unless given: `echo`'s best effort).
-  explicit Reader(Participant& p, const char* profile = Topic<Wire>::profile) : p_(p) {
+  explicit Reader(Participant& p, const char* profile = Topic<Wire>::profile, Tap tap = {}) : p_(p), tap_(std::move(tap)) {
     eprosima::fastdds::dds::DataReaderQos qos = eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
     if (p.subscriber()->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
       throw std::runtime_error(std::string("no data_reader profile '") + profile + "' in " + profile_file());
@@ -153,6 +159,8 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
   std::vector<ParticipantId> matched_participants() const override { return peers_.ids(); }
   // Samples refused (a writer that is not the owner of a role that writes the topic).
   long refused() const { return refused_.load(); }
+  // A tap from now on (with the lock held; a reader whose first samples may come before: the constructor's).
+  void tap(Tap t) { tap_ = std::move(t); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     Wire sample;
@@ -164,17 +172,18 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
         ParticipantId id;
         const auto& prefix = info.sample_identity.writer_guid().guidPrefix;
         std::copy(std::begin(prefix.value), std::end(prefix.value), id.begin());
-        if constexpr (std::is_same_v<Wire, T>) take(id, sample);
+        const long long stamp = info.source_timestamp.to_ns();
+        if constexpr (std::is_same_v<Wire, T>) take(id, sample, stamp);
         else
-          for (const T& item : sample.items()) take(id, item);
+          for (const T& item : sample.items()) take(id, item, stamp);
       }
     }
     p_.notify(true);
   }
   void release(const ParticipantId&) override {
-    std::deque<std::pair<ParticipantId, T>> kept;
+    std::deque<Kept> kept;
     kept.swap(kept_);
-    for (auto& [writer, sample] : kept) take(writer, sample);
+    for (auto& k : kept) take(k.writer, k.sample, k.stamp);
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
@@ -197,12 +206,16 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
 
  private:
   Participant& p_;
+  Tap tap_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   // With the lock held: into pending(), kept until the roster knows the writer, or refused.
-  void take(const ParticipantId& writer, const T& sample) {
+  void take(const ParticipantId& writer, const T& sample, long long stamp) {
     switch (p_.roster().writer(writer, Topic<Wire>::name)) {
-      case Verdict::accepted: pending_.push_back(sample); break;
-      case Verdict::unknown: kept_.emplace_back(writer, sample); break;
+      case Verdict::accepted:
+        if (tap_) tap_(sample, stamp);
+        pending_.push_back(sample);
+        break;
+      case Verdict::unknown: kept_.push_back({writer, sample, stamp}); break;
       case Verdict::refused:
         ++refused_;
         p_.roster().refused(writer, Topic<Wire>::name);
@@ -211,8 +224,13 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener, public Endpoin
     }
   }
 
+  struct Kept {
+    ParticipantId writer;
+    T sample;
+    long long stamp;
+  };
   std::deque<T> pending_;
-  std::deque<std::pair<ParticipantId, T>> kept_;  // from participants not discovered yet
+  std::deque<Kept> kept_;  // from participants not discovered yet
   std::atomic<int> matched_{0}, lost_{0}, not_alive_{0};
   std::atomic<long> refused_{0};
   MatchedParticipants peers_;

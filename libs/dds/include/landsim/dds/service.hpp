@@ -11,6 +11,7 @@
 #include <string>
 
 #include "landsim/dds/endpoints.hpp"
+#include "landsim/dds/process_watch.hpp"
 #include "landsim/dds/topology.hpp"
 
 namespace landsim::dds {
@@ -25,9 +26,11 @@ struct ServiceOptions {
   std::string secure;    // a secure run's certificates folder (docs/security.md); empty: no DDS Security
   Role role = Role::plant;  // what the process is in the run's topology
   std::string resume;    // a checkpoint folder to start from (docs/runtime.md "Checkpoint and resume")
+  std::string replay;    // a run folder whose recording stands in for this service's output (the ship: docs/recording.md)
 };
 
-// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID] [--resume DIR] [--secure DIR]; exits
+// --domain N --scenario FILE [--name NAME] [--out DIR] [--vehicles 1,2] [--run ID] [--resume DIR] [--secure DIR]
+// [--replay RUN_DIR] (the ship only); exits
 // with a usage message on bad arguments. `role` is the service's role name (topology.hpp), and its default --name.
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role);
 
@@ -40,8 +43,12 @@ class Service {
 
   // Publishes an event (vehicle 0 = the run).
   void event(unsigned vehicle, long long step, double t, const std::string& kind, const std::string& text);
-  // Waits until every matched reader has acknowledged the events written (a last event before the process leaves).
-  bool events_acknowledged(std::chrono::milliseconds timeout) { return events_.acknowledged(timeout); }
+  // Waits until the run's orchestrator reads the events (it may not have matched yet: a failure at the start; the
+  // events are kept for a late reader) and every reader has acknowledged them — a last event before the process
+  // leaves. False when that took longer than `timeout` (each).
+  bool events_reach_orchestrator(std::chrono::milliseconds timeout);
+  // The orchestrator's grants as they arrive (the recorder's topic recording taps them: docs/recording.md).
+  Reader<landsim::msg::StepGrant>& grants() { return grants_; }
   // Checks this process's endpoints against the run's topology (throws naming a mismatch), waits until they have
   // matched their peers or the run stops, then publishes the "ready" event (text: the role, then its --vehicles if given: "plant 1,2"). A service waits as
   // long as it takes (one started by hand waits for the run); it says every 10 s what it is waiting for.
@@ -68,10 +75,14 @@ class Service {
  private:
   void take_grants();
   void on_notice(const Notice& n);  // with the participant's lock held
+  void leave(int code, const std::string& why);  // with the participant's lock held
+  void watch_orchestrator();  // with the participant's lock held
   ServiceOptions options_;
   Participant participant_;
   Reader<landsim::msg::StepGrant> grants_;
   Writer<landsim::msg::Event> events_;
+  ProcessWatch orchestrator_watch_;  // this host's orchestrator (started by hand or not: process_watch.hpp)
+  long orchestrator_watched_ = 0;   // the pid the watch was tried on
   long long step_max_ = -1;
   bool stop_ = false;
   std::string stop_reason_;

@@ -1,8 +1,8 @@
 #pragma once
 // The recorder's state at checkpoint boundary K (docs/runtime.md "Checkpoint and resume"): how long each of its
-// files was (a resumed recorder cuts them there and appends), the last step seen of each topic (its gap detection),
-// and per vehicle the next frame to join with its recording's state — or, for a vehicle whose run had ended, its
-// result, which the resumed recorder publishes again.
+// files was (a resumed recorder cuts them there and appends), how many messages its topic recording held, the last
+// step seen of each topic (its gap detection), and per vehicle the next frame to join with its recording's state —
+// or, for a vehicle whose run had ended, its result, which the resumed recorder publishes again.
 #include <map>
 #include <string>
 #include <vector>
@@ -24,6 +24,7 @@ struct RecorderCheckpoint {
   long boundary = 0;
   std::map<std::string, long> file_bytes;  // by file name in the run folder
   long ship_last = -1;
+  long long recorded_messages = 0;  // the messages of recording.db (topic_recording.hpp) a resumed recorder keeps
   std::vector<RecorderVehicleCheckpoint> vehicles;
 };
 

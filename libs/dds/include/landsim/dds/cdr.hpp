@@ -1,0 +1,37 @@
+#pragma once
+// A sample as DDS carries it (issue 16, docs/recording.md): its serialized payload — the 4-byte encapsulation
+// header, then CDR — made and read by the topic's generated PubSubType, the same code a writer and a reader run.
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "landsim/dds/topics.hpp"
+
+namespace landsim::dds {
+
+template <class T>
+std::vector<std::uint8_t> serialized(const T& sample) {
+  typename Topic<T>::PubSub type;
+  T copy = sample;  // the PubSubType's interface takes a non-const pointer
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&copy)());
+  if (!type.serialize(&copy, &payload)) throw std::runtime_error(std::string("cannot serialize a sample of ") + Topic<T>::name);
+  return {payload.data, payload.data + payload.length};
+}
+
+template <class T>
+T deserialized(const std::uint8_t* data, std::size_t size) {
+  typename Topic<T>::PubSub type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  std::copy(data, data + size, payload.data);
+  payload.length = static_cast<std::uint32_t>(size);
+  T sample;
+  if (!type.deserialize(&payload, &sample))
+    throw std::runtime_error(std::string("a malformed sample of ") + Topic<T>::name + " (" + std::to_string(size) +
+                             " bytes)");
+  return sample;
+}
+
+}  // namespace landsim::dds
