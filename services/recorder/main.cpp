@@ -85,7 +85,6 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   // Read for the topic recording only (docs/recording.md): every topic of the run is in recording.db.
   const landsim::dds::RunShape shape = services::run_topology(s).shape();
   Reader<msg::RunConfig> config(p, recording.tap<msg::RunConfig>());
-  Reader<msg::Progress> progress(p, recording.tap<msg::Progress>());
   std::optional<Reader<msg::OptimizationRequest>> requests;
   std::optional<Reader<msg::OptimizationReply>> replies;
   if (shape.anthropocentric)
@@ -153,7 +152,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     en.swap(ends.pending());
     sh.swap(ship.pending());
     ev.swap(events.pending());
-    config.pending().clear(), progress.pending().clear();  // in the recording only
+    config.pending().clear();  // in the recording only
     if (requests) requests->pending().clear(), replies->pending().clear();
     if (logs) logs->pending().clear();
     const bool recorded = recording.take();
@@ -283,7 +282,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     std::lock_guard<std::mutex> lock(p.mutex());
     recording.take();  // what came with the stop
   }
-  recording.store();
+  recording.finish();
   for (RawCsv* f : {&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv}) f->close();
   for (auto& [id, r] : vehicles) r.frames->close();
   return service.exit_code();

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -29,34 +30,46 @@ class TopicRecorder {
   template <class T, class Wire = T>
   typename landsim::dds::Reader<T, Wire>::Tap tap() {
     const long long id = topic<T>(landsim::dds::Topic<Wire>::profile);
-    return [this, id](const T& sample, long long stamp) { taken_.push_back({id, stamp, landsim::dds::serialized(sample)}); };
+    return [this, id, serializer = std::make_shared<landsim::dds::Serializer<T>>()](const T& sample, long long stamp) {
+      taken_.push_back({id, stamp, taken_bytes_.size(), serializer->append(sample, taken_bytes_)});
+    };
   }
   // A sample this process writes (the summary), stamped now. With the participant's lock held.
   template <class T>
   void written(const T& sample) {
     const long long now =
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-    taken_.push_back({topic<T>(landsim::dds::Topic<T>::profile), now, landsim::dds::serialized(sample)});
+    const std::size_t at = taken_bytes_.size();
+    taken_.push_back({topic<T>(landsim::dds::Topic<T>::profile), now, at, landsim::dds::Serializer<T>().append(sample, taken_bytes_)});
   }
   // With the participant's lock held: what the taps have taken, for store().
   bool take() {
     if (taken_.empty()) return false;
-    held_.insert(held_.end(), std::make_move_iterator(taken_.begin()), std::make_move_iterator(taken_.end()));
+    const std::size_t shift = held_bytes_.size();  // taken_'s offsets are into taken_bytes_
+    for (Message m : taken_) held_.push_back({m.topic, m.stamp, m.at + shift, m.size});
+    held_bytes_.insert(held_bytes_.end(), taken_bytes_.begin(), taken_bytes_.end());
     taken_.clear();
+    taken_bytes_.clear();
     return true;
+  }
+  // The end: what is held stored, the file's index made.
+  void finish() {
+    store();
+    db_.finish();
   }
   // On the recorder's thread: into the file, in the order taken; the number of messages recorded.
   long long store() {
-    for (const Message& m : held_) db_.add(m.topic, m.stamp, m.data.data(), m.data.size());
+    for (const Message& m : held_) db_.add(m.topic, m.stamp, held_bytes_.data() + m.at, m.size);
     held_.clear();
+    held_bytes_.clear();
     return db_.commit();
   }
 
  private:
-  struct Message {
+  struct Message {  // its payload: `size` bytes at `at` of the buffer beside
     long long topic;
     long long stamp;
-    std::vector<std::uint8_t> data;
+    std::size_t at, size;
   };
   template <class T>
   long long topic(const char* profile) {
@@ -80,7 +93,9 @@ class TopicRecorder {
 
   sim::TopicRecordingWriter db_;
   std::vector<Message> taken_;  // by the taps, under the lock
+  std::vector<std::uint8_t> taken_bytes_;
   std::vector<Message> held_;   // taken, not stored yet
+  std::vector<std::uint8_t> held_bytes_;
 };
 
 }  // namespace landsim::services

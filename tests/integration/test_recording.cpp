@@ -58,8 +58,7 @@ TEST_F(Recording, EveryTopicOfTheRunIsThereInRosbag2sLayoutWithItsIdl) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"landsim/vehicle_state", "landsim/air_data", "landsim/controls",
                                           "landsim/ship_state", "landsim/vehicle_end", "landsim/event",
-                                          "landsim/step_grant", "landsim/run_config", "landsim/summary",
-                                          "landsim/progress"}));
+                                          "landsim/step_grant", "landsim/run_config", "landsim/summary"}));
   std::string tables;
   ASSERT_EQ(run({"/usr/bin/env", "sqlite3", db(), ".tables"}, &tables, *dir_), 0) << tables;
   for (const char* t : {"schema", "metadata", "topics", "messages", "message_definitions"})

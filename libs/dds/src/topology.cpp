@@ -134,7 +134,6 @@ constexpr Row kTable[] = {
     {Role::recorder, R, kGrant, When::always},
     // … and for the recording of every topic (docs/recording.md):
     {Role::recorder, R, kConfig, When::always},
-    {Role::recorder, R, kProgress, When::always},
     {Role::recorder, R, kRequest, When::anthropocentric},
     {Role::recorder, R, kReply, When::anthropocentric},
     {Role::recorder, R, kLog, When::hosts},

@@ -21,9 +21,12 @@ constexpr const char* kSchema =
     "serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);"
     "CREATE TABLE IF NOT EXISTS messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, "
     "timestamp INTEGER NOT NULL, data BLOB NOT NULL);"
-    "CREATE INDEX IF NOT EXISTS timestamp_idx ON messages (timestamp ASC);"
     "CREATE TABLE IF NOT EXISTS message_definitions(id INTEGER PRIMARY KEY, topic_type TEXT NOT NULL UNIQUE, "
     "encoding TEXT NOT NULL, encoded_message_definition TEXT NOT NULL, type_description_hash TEXT NOT NULL);";
+
+// rosbag2's index of the messages by time: made once at the end (a B-tree insert a message cost the recorder more
+// than the message's own); a recording cut short has none, and reads the same.
+constexpr const char* kIndex = "CREATE INDEX IF NOT EXISTS timestamp_idx ON messages (timestamp ASC);";
 
 std::string text_column(sqlite3_stmt* s, int j) {
   const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, j));
@@ -124,6 +127,11 @@ void TopicRecordingWriter::add(long long topic_id, long long timestamp, const st
     impl_->db.check(rc);
   });
   ++impl_->messages;
+}
+
+void TopicRecordingWriter::finish() {
+  commit();
+  writing([&] { impl_->db.execute(kIndex); });
 }
 
 long long TopicRecordingWriter::commit() {

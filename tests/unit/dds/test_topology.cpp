@@ -52,8 +52,8 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(plain.peers(Role::plant, W, state), (Roles{Role::atmosphere, Role::autopilot, Role::recorder}));
   EXPECT_EQ(world.peers(Role::plant, W, state),
             (Roles{Role::atmosphere, Role::autopilot, Role::pilot, Role::recorder}));
-  // (and the recorder keeps it, with every other topic: docs/recording.md)
-  EXPECT_EQ(world.peers(Role::plant, W, "landsim/progress"), (Roles{Role::orchestrator, Role::recorder}));
+  // (the recording of every topic leaves it out: docs/recording.md)
+  EXPECT_EQ(world.peers(Role::plant, W, "landsim/progress"), Roles{Role::orchestrator});
   EXPECT_EQ(world.peers(Role::orchestrator, R, "landsim/progress"), Roles{Role::plant});
   const auto orchestrator_reads = world.topics(Role::orchestrator, R);
   EXPECT_EQ(std::count(orchestrator_reads.begin(), orchestrator_reads.end(), std::string(state)), 0);

@@ -109,7 +109,7 @@ def test_the_recording_decodes_by_its_own_idl_to_the_recorders_rows_exactly(dist
     run = landsim.load_run(distributed)
     recording = run.recording()
     for name in ("landsim/vehicle_state", "landsim/air_data", "landsim/controls", "landsim/event", "landsim/step_grant",
-                 "landsim/run_config", "landsim/summary", "landsim/progress", "landsim/vehicle_end"):
+                 "landsim/run_config", "landsim/summary", "landsim/vehicle_end"):
         assert name in recording and len(recording[name]) > 0, name
     decoded = recording["landsim/vehicle_state"].drop(columns=["timestamp"])
     csv_rows = run.topics["vehicle_state"]

@@ -4,6 +4,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,30 @@ std::vector<std::uint8_t> serialized(const T& sample) {
   if (!type.serialize(&copy, &payload)) throw std::runtime_error(std::string("cannot serialize a sample of ") + Topic<T>::name);
   return {payload.data, payload.data + payload.length};
 }
+
+// Serializes samples of T one after the other into a buffer of the caller's, through one payload of the type's
+// largest size: no allocation a sample (the recorder's taps: services/recorder/topic_recorder.hpp).
+template <class T>
+class Serializer {
+ public:
+  Serializer() : payload_(type_.m_typeSize) {}
+  // Appends the sample's payload to `out`; its size.
+  std::size_t append(const T& sample, std::vector<std::uint8_t>& out) {
+    payload_.length = 0;
+    payload_.pos = 0;
+    if (!type_.serialize(const_cast<T*>(&sample), &payload_))
+      throw std::runtime_error(std::string("cannot serialize a sample of ") + Topic<T>::name);
+    out.insert(out.end(), payload_.data, payload_.data + payload_.length);
+    // Zero again what was written: CDR skips its alignment padding, which must be zeros (as in a new payload) and
+    // not the last sample's bytes — the recorded bytes are the written ones only if they are.
+    std::memset(payload_.data, 0, payload_.length);
+    return payload_.length;
+  }
+
+ private:
+  typename Topic<T>::PubSub type_;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
+};
 
 template <class T>
 T deserialized(const std::uint8_t* data, std::size_t size) {

@@ -46,6 +46,8 @@ class TopicRecordingWriter {
   void add(long long topic_id, long long timestamp, const std::uint8_t* data, std::size_t size);
   // Everything added is in the file (one transaction); the number of messages recorded so far.
   long long commit();
+  // The end of the recording: committed, and rosbag2's index of the messages by time made.
+  void finish();
   const std::string& file() const;
 
  private:
