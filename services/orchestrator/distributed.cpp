@@ -88,6 +88,7 @@ int run_attempt(const sim::Scenario& s, const DistributedOptions& o, bool& servi
   std::vector<std::string> manifest{"domain " + std::to_string(domain), "run " + run_id,
                                     "services " + names(services, false, " "), "started elsewhere " + elsewhere_line};
   for (const auto& r : o.replay) manifest.push_back("replay " + r);
+  if (landsim::dds::ros2_naming()) manifest.push_back("dds naming ros2 (rt/ topics, dds_ types)");
   if (deployment)
     manifest.push_back("deployment " + fs::absolute(o.deployment).string() + " (orchestrator on " +
                        deployment->orchestrator + ")");

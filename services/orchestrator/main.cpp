@@ -198,6 +198,11 @@ int main(int argc, char** argv) {
   distributed_only.push_back(run_cmd->add_option("--replay", dist.replay,
                                                  "SERVICE=RUN_DIR: that run's recording stands in for the service's "
                                                  "output (the ship; docs/recording.md)"));
+  bool ros2 = false;
+  auto* ros2_opt = run_cmd->add_flag("--ros2", ros2, "ROS 2 names on DDS: rt/landsim/vehicle_state, "
+                                                      "landsim::msg::dds_::VehicleState_ (docs/topic-contract.md)");
+  ros2_opt->excludes(secure);
+  distributed_only.push_back(ros2_opt);
   distributed_only.insert(distributed_only.end(), {attach, without, domain, deployment, restart, secure});
   for (CLI::Option* o : distributed_only) o->excludes(in_process_opt);
   attach->needs(domain);
@@ -258,6 +263,7 @@ int main(int argc, char** argv) {
         for (const auto& a : sets) manifest_lines.push_back("set " + a);
       }
       if (in_process) return run_in_process(s, out, manifest_lines);
+      if (ros2) setenv("LANDSIM_DDS_NAMING", "ros2", 1);  // this process's participant and every service's it starts
       dist.out = out;
       return orchestrator::runtime().run_distributed(s, dist);
     }

@@ -41,6 +41,31 @@ TEST(Interop, ACycloneDdsConsumerReadsWhatTheRecorderWrote) {
             << " states\n";
 }
 
+// `landsim run --ros2` (docs/topic-contract.md "ROS 2 names"): every process of the run on ROS 2's names, and the
+// Cyclone consumer reads rt/landsim/vehicle_state, of type landsim::msg::dds_::VehicleState_ without a key, as a
+// ROS 2 subscription to /landsim/vehicle_state would: the recorder's values.
+TEST(Interop, ACycloneConsumerReadsARos2NamedRun) {
+  const std::string dir = temp_dir();
+  const std::string file = short_default(dir, 10);
+  const int domain = test_domain();
+  setenv("CYCLONEDDS_URI", cyclone_uri().c_str(), 1);
+  Process consumer = start({bin("landsim-cyclone-consumer"), std::to_string(domain), dir + "/cyclone.csv", "3", "60", "ros2"},
+                           dir + "/cyclone.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::string out;
+  ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/run", "--domain", std::to_string(domain), "--realtime",
+                 "5", "--ros2", "--quiet"},
+                &out, dir),
+            0)
+      << out;
+  ASSERT_EQ(consumer.wait_for(20), 0) << consumer.output();
+  const std::size_t received = expect_received_as_recorded(dir + "/run", dir + "/cyclone.csv");
+  ASSERT_GT(received, 200u) << consumer.output();
+  EXPECT_NE(read_file(dir + "/run/manifest.txt").find("dds naming ros2"), std::string::npos);
+  std::cout << "  ros2-named: cyclone consumer received " << received << " of "
+            << lines(dir + "/run/vehicle_state.csv").size() - 1 << " states\n";
+}
+
 TEST(Loopback, NoUdpPacketLeavesLoopbackDuringARun) {
   if (geteuid() != 0 || system("command -v tcpdump > /dev/null") != 0)
     GTEST_SKIP() << "needs root and tcpdump (deploy/install-deps installs it; CI runs as root)";

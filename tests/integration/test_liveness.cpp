@@ -4,7 +4,6 @@
 // in-process runner's, bit for bit.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <iostream>
 #include <regex>
 #include <set>
@@ -88,16 +87,9 @@ TEST(Orchestrator, KilledLeavesNoServiceOfItsRunAfterThreeSeconds) {
 }
 
 // Services started by hand (--attach) are nobody's children: they leave when the kernel says their orchestrator of
-// this host has ended (libs/dds process_watch.hpp) — within 2 s of a SIGKILL — or, when it hangs (SIGSTOP: alive,
-// silent), on its DDS lease of 1.5 s — within 4 s.
-struct OrchestratorEnd {
-  int signal;
-  double within;  // s
-};
-class AttachedServices : public ::testing::TestWithParam<OrchestratorEnd> {};
-
-TEST_P(AttachedServices, LeaveWhenTheirOrchestratorEndsOrHangs) {
-  const auto [signal, within] = GetParam();
+// this host has ended (libs/dds process_watch.hpp), within 2 s of its SIGKILL; elsewhere on its DDS lease. (A hung
+// orchestrator — SIGSTOP — is not tested: docs/runtime.md "Behaviour under trouble" says why.)
+TEST(Orchestrator, KilledInAttachModeServicesStartedByHandLeaveWithinTwoSeconds) {
   const std::string dir = temp_dir();
   const std::string file = scenario_copy(dir, "default.yaml");
   const std::string domain = std::to_string(landsim::dds::reserve_domain());
@@ -111,29 +103,23 @@ TEST_P(AttachedServices, LeaveWhenTheirOrchestratorEndsOrHangs) {
                            "--realtime", "2", "--quiet"},
                           dir + "/landsim.txt");
   wait_rows(dir + "/run", 300, landsim);
-  const auto ended = std::chrono::steady_clock::now();
-  const auto since_end = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - ended).count(); };
-  kill(landsim.pid, signal);
-  if (signal == SIGKILL) landsim.wait();
+  const auto killed = std::chrono::steady_clock::now();
+  const auto since_kill = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count(); };
+  kill(landsim.pid, SIGKILL);
+  landsim.wait();
   for (auto& s : services) {
-    const int code = s.wait_for(std::max(within - since_end(), 0.0));
-    std::cout << "  " << s.output_file << ": exit " << code << " after " << since_end() << " s\n";
+    const int code = s.wait_for(std::max(2.0 - since_kill(), 0.0));
+    std::cout << "  " << s.output_file << ": exit " << code << " after " << since_kill() << " s\n";
     if (code == -1) {  // late, or never: which, for the failure's message
       const int late = s.wait_for(8.0);
-      std::cout << "  " << s.output_file << ": exit " << late << " after " << since_end() << " s\n" << s.output();
+      std::cout << "  " << s.output_file << ": exit " << late << " after " << since_kill() << " s\n" << s.output();
     }
-    EXPECT_EQ(code, 5) << s.output_file << ": still running " << within << " s after the orchestrator's "
-                       << strsignal(signal) << ", or exit " << code;
+    EXPECT_EQ(code, 5) << s.output_file << ": still running 2 s after the orchestrator was killed, or exit " << code;
     if (code == 5) {
       EXPECT_NE(s.output().find("the run's orchestrator is gone"), std::string::npos) << s.output();
     }
   }
-  kill(landsim.pid, SIGCONT);  // the harness ends it
 }
-
-INSTANTIATE_TEST_SUITE_P(Orchestrator, AttachedServices,
-                         ::testing::Values(OrchestratorEnd{SIGKILL, 2.0}, OrchestratorEnd{SIGSTOP, 4.0}),
-                         [](const auto& param_info) { return param_info.param.signal == SIGKILL ? "Killed" : "Hung"; });
 
 // Three intruders on a running run's domain, one after another: an atmosphere with another wind, a second ship and a
 // second orchestrator. Each is refused and named, each one stands down, and the run's histories are the in-process

@@ -26,6 +26,24 @@ thread_local bool t_arrival_turn = false;  // this thread runs serve()'s turn fo
 extern "C" void on_signal(int) { g_stop.store(true); }
 }  // namespace
 
+bool ros2_naming() {
+  static const bool ros2 = [] {
+    const char* n = std::getenv("LANDSIM_DDS_NAMING");
+    if (!n || std::string(n).empty() || std::string(n) == "landsim") return false;
+    if (std::string(n) == "ros2") return true;
+    throw std::runtime_error(std::string("LANDSIM_DDS_NAMING='") + n + "': give landsim or ros2");
+  }();
+  return ros2;
+}
+
+std::string dds_topic_name(const std::string& topic) { return ros2_naming() ? "rt/" + topic : topic; }
+
+std::string dds_type_name(const std::string& type) {
+  if (!ros2_naming()) return type;
+  const auto last = type.rfind("::");  // landsim::msg::VehicleState → landsim::msg::dds_::VehicleState_
+  return type.substr(0, last) + "::dds_::" + type.substr(last + 2) + "_";
+}
+
 std::string profile_file() {
   if (const char* p = std::getenv("LANDSIM_DDS_PROFILE")) return p;
   return LANDSIM_DEFAULT_DDS_PROFILE;
@@ -126,6 +144,8 @@ Participant::Participant(int domain, const Member& me, const Security& security)
     throw std::runtime_error("no participant profile 'landsim' in " + profile_file());
   qos.name(me.name.substr(0, 200));
   qos.user_data().data_vec(user_data(me));
+  if (!security.dir.empty() && ros2_naming())
+    throw std::runtime_error("DDS Security with ROS 2 names: the permissions (docs/security.md) name landsim's topics");
   if (!security.dir.empty())
     for (const auto& [property, value] : security_properties(security)) qos.properties().properties().emplace_back(property, value);
   participant_ = factory->create_participant(domain, qos, listener_.get(), fdds::StatusMask::none());
@@ -179,9 +199,14 @@ Participant::~Participant() {
 fdds::Topic* Participant::topic_for(const char* name, const std::function<fdds::TopicDataType*()>& make) {
   const auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
-  fdds::TypeSupport type(make());
+  fdds::TopicDataType* data_type = make();
+  if (ros2_naming()) {  // ROS 2's names, and no key: a ROS 2 topic has none (Fast DDS matches keyed with keyed only)
+    data_type->setName(dds_type_name(data_type->getName()).c_str());
+    data_type->m_isGetKeyDefined = false;
+  }
+  fdds::TypeSupport type(data_type);
   type.register_type(participant_);
-  fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Topic* t = participant_->create_topic(dds_topic_name(name), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (!t) throw std::runtime_error(std::string("cannot create the DDS topic ") + name);
   topics_[name] = t;
   return t;

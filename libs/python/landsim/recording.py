@@ -19,8 +19,9 @@ _PRIMITIVES = {  # IDL type -> (struct format, size)
 
 
 def parse_idl(text):
-    """{"landsim::msg::VehicleState": [(member, type), ...], ...} and the typedefs, from IDL text. A member's type is
-    a primitive name, ("string",), ("sequence", element), ("array", element, n) or a struct's full name."""
+    """{"landsim::msg::VehicleState": [(member, type), ...], ...} from IDL text (typedefs resolved). A member's type
+    is a primitive name, ("string", bound), ("sequence", element, bound), ("array", element, n) or a struct's full
+    name; a bound is None when there is none."""
     text = re.sub(r"//[^\n]*|/\*.*?\*/", "", text, flags=re.S)
     text = re.sub(r"@\w+(\([^)]*\))?", "", text)  # annotations (@key) change nothing in the layout
     tokens = re.findall(r"[A-Za-z_][A-Za-z_0-9]*|\d+|::|[{}<>;,\[\]]", text)
@@ -48,13 +49,14 @@ def parse_idl(text):
         if tokens[i] == "string":
             i += 1
             if tokens[i] == "<":
-                i += 3  # < N >
-            return ("string",), i
+                return ("string", int(tokens[i + 1])), i + 3  # < N >
+            return ("string", None), i
         if tokens[i] == "sequence":
             element, i = type_at(i + 2)
-            while tokens[i] != ">":
-                i += 1
-            return ("sequence", element), i + 1
+            bound = None
+            if tokens[i] == ",":
+                bound, i = int(tokens[i + 1]), i + 2
+            return ("sequence", element, bound), i + 1
         name = tokens[i]
         i += 1
         while tokens[i] == "::":

@@ -136,6 +136,19 @@ def test_a_payload_that_disagrees_with_its_idl_is_refused():
         decode(bytes([0, 7, 0, 0]) + good[4:], "m::S", structs)
 
 
+def test_the_ros2_msg_files_follow_the_idl(tmp_path):
+    """`python3 -m landsim msg idl OUT` (docs/topic-contract.md "ROS 2 names"): a .msg a struct, the IDL's fields in
+    its order with ROS 2's types, so a ROS 2 package of them decodes a `landsim run --ros2`."""
+    out = subprocess.run(["/usr/bin/python3", "-m", "landsim", "msg", os.path.join(SOURCE, "idl"), str(tmp_path)],
+                         capture_output=True, text=True, timeout=60, check=True).stdout.split()
+    idl = "".join(open(os.path.join(SOURCE, "idl", f), encoding="utf-8").read() for f in os.listdir(os.path.join(SOURCE, "idl")) if f.endswith(".idl"))
+    assert sorted(out) == sorted(f"{n}.msg" for n in re.findall(r"struct (\w+) \{", idl))
+    assert (tmp_path / "VehicleState.msg").read_text() == (
+        "uint32 vehicle\nint64 step\nfloat64 t\nfloat64[12] x\nfloat64 gear_height\nfloat64 climb_rate\n"
+        "bool touchdown\nfloat64[4] u\nstring<=16 engaged\n")
+    assert (tmp_path / "VehicleStateBatch.msg").read_text() == "VehicleState[<=64] items\n"
+
+
 def struct_doubles(*values):
     import struct
     return struct.pack("<" + "d" * len(values), *values)

@@ -34,6 +34,14 @@ namespace landsim::dds {
 // The profile file: $LANDSIM_DDS_PROFILE, else deploy/dds/landsim.xml of the source tree.
 std::string profile_file();
 
+// The DDS names of the topics and their types (docs/topic-contract.md "ROS 2 names"): landsim's own
+// ("landsim/vehicle_state", "landsim::msg::VehicleState", keyed by vehicle), or with LANDSIM_DDS_NAMING=ros2 (what
+// `landsim run --ros2` sets for every process it starts) the ROS 2 ones — "rt/landsim/vehicle_state",
+// "landsim::msg::dds_::VehicleState_", without a key, as a ROS 2 node's topics are. One naming for a whole domain.
+bool ros2_naming();
+std::string dds_topic_name(const std::string& topic);
+std::string dds_type_name(const std::string& type);
+
 // Installs SIGINT/SIGTERM handlers (once per process); stop_requested() tells whether one arrived.
 void install_signal_handlers();
 bool stop_requested();
