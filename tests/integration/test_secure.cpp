@@ -112,7 +112,9 @@ void expect_in_process_histories(const std::string& file, const std::string& run
 // consumer's certificate reads the vehicle states, equal to what the recorder wrote.
 TEST(Secure, ARunGivesTheUnsecuredHistoriesAndACycloneConsumerWithItsCertificateReadsThem) {
   const std::string dir = temp_dir();
-  const std::string file = scenario_copy(dir, "shared_world.yaml", 10);
+  // 20 s at real time: the consumer's handshakes with the run's participants were once seen to end in the last
+  // second of a 10 s run (4 of 4008 states read, 2026-12-21).
+  const std::string file = scenario_copy(dir, "shared_world.yaml", 20);
   const int domain = landsim::dds::reserve_domain();  // held by this test process
   setenv("CYCLONEDDS_URI", cyclone_uri_as("consumer").c_str(), 1);
   Process consumer = start({bin("landsim-cyclone-consumer"), std::to_string(domain), dir + "/cyclone.csv", "3", "90"},

@@ -40,6 +40,25 @@ def _takeovers(run, vehicle_id):
     return list(rows["t"])
 
 
+def engaged_spans(run, vehicle_id, source="pilot"):
+    """The [t_from, t_to) spans in which `source` flew the vehicle: the plant's arbitration, vehicle_state's `engaged`
+    (a distributed run's; an in-process run has no topic files, and no spans)."""
+    states = run.topics.get("vehicle_state")
+    if states is None:
+        return []
+    rows = states[(states["vehicle"] == vehicle_id) & (states["step"] >= 0)].sort_values("step")
+    spans, start = [], None
+    for t, engaged in zip(rows["t"], rows["engaged"]):
+        if engaged == source and start is None:
+            start = t
+        elif engaged != source and start is not None:
+            spans.append((start, t))
+            start = None
+    if start is not None:
+        spans.append((start, float(rows["t"].iloc[-1])))
+    return spans
+
+
 def figures(run, out):
     """The report's PNGs in `out`; returns [(file name, caption)]."""
     summary = run.summary or {}
@@ -70,7 +89,7 @@ def figures(run, out):
     _finish(fig, [pitch, bank], os.path.join(out, "report_attitude.png"))
     made.append(("report_attitude.png", "Pitch and bank."))
 
-    fig, axes = _figure(4, "controls flown (dotted lines: a takeover by the pilot)")
+    fig, axes = _figure(4, "controls flown (shaded: the pilot flies; dotted lines: a takeover)")
     names = {"dT": "throttle dT", "dB": "elevator dB, deg", "dA": "aileron dA, deg", "dH": "rudder dH, deg"}
     for i, v in enumerate(run.vehicles.values()):
         for a, (column, label) in zip(axes, names.items()):
@@ -79,8 +98,11 @@ def figures(run, out):
             a.set(xlabel="t, s", ylabel=label)
             for t in _takeovers(run, v.id):
                 a.axvline(t, color=f"C{i}", ls=":", lw=1)
+            for t0, t1 in engaged_spans(run, v.id):
+                a.axvspan(t0, t1, color=f"C{i}", alpha=0.08, lw=0)
     _finish(fig, axes, os.path.join(out, "report_controls.png"))
-    made.append(("report_controls.png", "Throttle and surfaces as flown, with each takeover's moment."))
+    made.append(("report_controls.png", "Throttle and surfaces as flown, the spans the pilot flies shaded (the engaged "
+                                        "source of vehicle_state, a distributed run's), each takeover's moment dotted."))
 
     tol = summary.get("touchdown_tolerances")
     landed = [v for v in summary.get("vehicles", []) if v.get("end") == "touchdown"]

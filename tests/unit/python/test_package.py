@@ -149,6 +149,18 @@ def test_the_ros2_msg_files_follow_the_idl(tmp_path):
     assert (tmp_path / "VehicleStateBatch.msg").read_text() == "VehicleState[<=64] items\n"
 
 
+def test_the_engaged_spans_are_where_vehicle_state_names_the_pilot():
+    import pandas as pd
+    from landsim.report import engaged_spans
+    run = landsim.Run("r", {}, None)
+    run.topics["vehicle_state"] = pd.DataFrame({
+        "vehicle": [1] * 6 + [2], "step": [-1, 0, 1, 2, 3, 4, 0], "t": [0.0, 0.0, 0.1, 0.2, 0.3, 0.4, 0.0],
+        "engaged": ["", "autopilot", "pilot", "pilot", "autopilot", "pilot", "pilot"]})
+    assert engaged_spans(run, 1) == [(0.1, 0.3), (0.4, 0.4)]
+    assert engaged_spans(run, 2) == [(0.0, 0.0)]
+    assert engaged_spans(landsim.Run("r", {}, None), 1) == []  # in process: no topic files
+
+
 def struct_doubles(*values):
     import struct
     return struct.pack("<" + "d" * len(values), *values)
