@@ -3,12 +3,46 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/cfg/env.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <thread>
 
 #include "landsim/dds/readiness.hpp"
 
 namespace landsim::dds {
+
+namespace {
+
+// A service that leaves on its own (its orchestrator gone, its role owned by another) has nothing left to do but
+// end. Its orchestrator, killed, may have held one of the shared-memory transport's interprocess mutexes, which
+// survive their owner: a middleware thread that waits for it a second gets Boost's "Interprocess mutex timeout when
+// locking … owner died" thrown where nothing catches it, and the process would abort. Leaving, it ends with its
+// leaving code instead, saying what happened (docs/runtime.md "Behaviour under trouble"). Otherwise terminate() is
+// what it was.
+std::atomic<int> g_leaving{0};
+std::string g_name;
+std::terminate_handler g_default_terminate = nullptr;
+
+[[noreturn]] void on_terminate() {
+  if (const int code = g_leaving.load()) {
+    std::string what = "no exception";
+    try {
+      if (auto e = std::current_exception()) std::rethrow_exception(e);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+      what = "an exception of another type";
+    }
+    std::cerr << g_name << ": the middleware failed while leaving (" << what << "); exit " << code << std::endl;
+    std::_Exit(code);
+  }
+  if (g_default_terminate) g_default_terminate();
+  std::abort();
+}
+
+}  // namespace
 
 ServiceOptions parse_service_options(int argc, char** argv, const std::string& role) {
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL, which `landsim run --log-level` sets for the services it starts
@@ -43,6 +77,8 @@ Service::Service(const ServiceOptions& options)
       grants_(participant_),
       events_(participant_) {
   install_signal_handlers();
+  g_name = options.name;
+  if (!g_default_terminate) g_default_terminate = std::set_terminate(on_terminate);
   std::lock_guard<std::mutex> lock(participant_.mutex());
   participant_.watch([this](const Notice& n) { on_notice(n); });
 }
@@ -52,6 +88,7 @@ void Service::leave(int code, const std::string& why) {
   std::cerr << options_.name << ": " << why << "; leaving" << std::endl;
   stop_reason_ = why;
   exit_code_ = code;
+  g_leaving.store(code);
   request_stop();
 }
 
