@@ -13,23 +13,17 @@
 
 namespace landsim::dds {
 
-template <class T>
-std::vector<std::uint8_t> serialized(const T& sample) {
-  typename Topic<T>::PubSub type;
-  T copy = sample;  // the PubSubType's interface takes a non-const pointer
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&copy)());
-  if (!type.serialize(&copy, &payload)) throw std::runtime_error(std::string("cannot serialize a sample of ") + Topic<T>::name);
-  return {payload.data, payload.data + payload.length};
-}
-
-// Serializes samples of T one after the other into a buffer of the caller's, through one payload of the type's
-// largest size: no allocation a sample (the recorder's taps: services/recorder/topic_recorder.hpp).
+// Serializes samples of T one after the other into a buffer of the caller's, through one payload kept from sample
+// to sample: no allocation a sample (the recorder's taps: services/recorder/topic_recorder.hpp).
 template <class T>
 class Serializer {
  public:
   Serializer() : payload_(type_.m_typeSize) {}
   // Appends the sample's payload to `out`; its size.
   std::size_t append(const T& sample, std::vector<std::uint8_t>& out) {
+    // Grown for a sample larger than the type's estimate (an unbounded sequence's is 100 elements), kept after.
+    const std::uint32_t need = type_.getSerializedSizeProvider(const_cast<T*>(&sample))();
+    if (need > payload_.max_size) payload_.reserve(need);
     payload_.length = 0;
     payload_.pos = 0;
     if (!type_.serialize(const_cast<T*>(&sample), &payload_))
@@ -45,6 +39,13 @@ class Serializer {
   typename Topic<T>::PubSub type_;
   eprosima::fastrtps::rtps::SerializedPayload_t payload_;
 };
+
+template <class T>
+std::vector<std::uint8_t> serialized(const T& sample) {
+  std::vector<std::uint8_t> out;
+  Serializer<T>().append(sample, out);
+  return out;
+}
 
 template <class T>
 T deserialized(const std::uint8_t* data, std::size_t size) {
