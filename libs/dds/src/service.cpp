@@ -112,8 +112,12 @@ void Service::on_notice(const Notice& n) {
   const bool me = n.who.pid == participant_.roster().me().pid && n.who.since == participant_.roster().me().since;
   if (n.kind == Notice::Kind::duplicate && me)
     leave(6, "another process owns this role in the run: " + n.owner.describe());
-  else if (n.kind == Notice::Kind::gone && n.who.role == Role::orchestrator)
+  else if (n.kind == Notice::Kind::gone && n.who.role == Role::orchestrator) {
+    // Its stop grant came before it left (it waits for our acknowledgement): taken first, it says how the run
+    // ended — a service that looks at its grants only every few ms (the recorder) would otherwise miss it.
+    take_grants();
     leave(5, "the run's orchestrator is gone: " + n.text());
+  }
   else if (n.kind == Notice::Kind::unreachable)  // nobody of the run can reach us, nor we them
     leave(5, n.text());
   else
