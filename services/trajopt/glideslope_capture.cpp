@@ -15,13 +15,14 @@ Job plan_glideslope_capture(const Request& q, const Models& m) {
   const CaptureRequest checked = check_glideslope_capture(p);
 
   return [q, checked, aircraft = m.aircraft, configuration = m.configuration](const Progress& progress) {
-    const auto& [x0, tf, intervals, k, options, samples] = checked;
+    const auto& [x0, tf, intervals, k, options, bounds, samples] = checked;
     optim::CaptureProblem problem;
     try {
       problem = optim::glideslope_capture(*aircraft, *configuration, x0, tf, intervals, k);
     } catch (const std::exception& e) {
       throw RequestError(std::string("x0: no trim on a 3 deg glide path at its speed and height: ") + e.what());
     }
+    problem.bounds = bounds;
     optim::GradientOptions o = options;
     o.on_iteration = [&](const optim::GradientIteration& it) {
       Reply r = reply_to(q, "progress");
@@ -30,10 +31,10 @@ Job plan_glideslope_capture(const Request& q, const Models& m) {
       r.psi_norm(it.psi_norm);
       progress(r);
     };
-    const optim::GradientResult result = optim::minimize_capture(problem, problem.grid.constant(problem.criterion.trim), o);
+    const optim::GradientResult result = optim::minimize_capture(problem, problem.constant(problem.criterion.trim), o);
     static constexpr std::array<const char*, 3> kStatus{"converged", "max_iterations", "stalled"};
     Reply r = reply_to(q, "ok", kStatus[static_cast<int>(result.status)]);
-    r.controls().assign(result.theta.data(), result.theta.data() + result.theta.size());
+    r.controls().assign(result.theta.data(), result.theta.data() + problem.grid.parameters());  // the nodes, not tf
     if (samples > 0)
       for (const auto& s : optim::simulate_capture(problem, result.theta, samples)) {
         r.t().push_back(s.t);
@@ -51,7 +52,9 @@ Job plan_glideslope_capture(const Request& q, const Models& m) {
                     {"forward_passes", static_cast<double>(result.evaluations)},
                     {"eps_r_tf", d.glideslope},
                     {"eps_k_tf", d.localizer},
-                    {"nodes", static_cast<double>(problem.grid.nodes())}});
+                    {"nodes", static_cast<double>(problem.grid.nodes())},
+                    {"tf", problem.grid_of(result.theta).tf},
+                    {"held", static_cast<double>(result.held)}});
     return r;
   };
 }

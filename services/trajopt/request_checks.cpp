@@ -93,6 +93,18 @@ CaptureRequest check_glideslope_capture(NamedParameters& p) {
   r.options.metric_update = p.integer("quasi_newton", 1, 0, 1) ? optim::Metric::kQuasiNewton : optim::Metric::kFixed;
   r.options.max_iterations = p.integer("max_iterations", 300, 0, 100000);
   r.samples = p.integer("samples", 100, 0, 100000);
+  for (int j = 0; j < kControlSize; ++j) {  // each control's node values within [<name>_min, <name>_max]
+    const std::string name(kControlNames[j]), unit = j == kThrottle ? "" : "rad";
+    r.bounds.lower[j] = p.optional(name + "_min", r.bounds.lower[j], unit);
+    r.bounds.upper[j] = p.optional(name + "_max", r.bounds.upper[j], unit);
+    if (!(r.bounds.lower[j] <= r.bounds.upper[j]))
+      throw RequestError("parameters '" + name + "_min', '" + name + "_max': the lower bound is above the upper");
+  }
+  r.bounds.free_terminal_time = p.integer("free_tf", 0, 0, 1) == 1;
+  r.bounds.tf_min = p.optional("tf_min", 1.0, "s", {0, 600, true});
+  r.bounds.tf_max = p.optional("tf_max", 600.0, "s", {0, 600});
+  if (!(r.bounds.tf_min <= r.tf && r.tf <= r.bounds.tf_max))
+    throw RequestError("parameters 'tf_min', 'tf', 'tf_max': need tf_min ≤ tf ≤ tf_max (tf is the free tf's start)");
   p.reject_unknown();
   return r;
 }

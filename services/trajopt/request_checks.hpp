@@ -29,6 +29,7 @@ struct CaptureRequest {
   int intervals = 10;
   optim::CriterionWeights k;
   optim::GradientOptions options;
+  optim::DecisionBounds bounds;  // dT_min … dA_max, free_tf, tf_min, tf_max (issue 17)
   int samples = 100;
 };
 CaptureRequest check_glideslope_capture(NamedParameters& p);

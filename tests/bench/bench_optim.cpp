@@ -1,7 +1,8 @@
 // SPEC §11: the capture from [A] Table 1 point H1 (docs/optimization.md's convergence figures). One gradient
 // (CVODES forward + adjoint) per control-grid size, and whole solutions with [A]'s fixed metric and the
-// quasi-Newton metric, with the seed's weights (k3 → |k3|), tf = 30 s. Counters: iterations, J, ‖Ψ‖ (scaled),
-// first-order residual relative to the start, εr and εk at tf (degrees). And SPEC §12 (BM_IdentifyThenFlyFromH2).
+// quasi-Newton metric, with the seed's weights (k3 → |k3|), tf = 30 s — and with tf free from 30 s (issue 17).
+// Counters: iterations, J, ‖Ψ‖ (scaled), first-order residual relative to the start, εr and εk at tf (degrees), tf.
+// And SPEC §12 (BM_IdentifyThenFlyFromH2).
 #include <benchmark/benchmark.h>
 
 #include "landsim/core/units.hpp"
@@ -29,12 +30,15 @@ void BM_CaptureGradient(benchmark::State& state) {
 BENCHMARK(BM_CaptureGradient)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 
 void BM_CaptureH1(benchmark::State& state) {
-  const CaptureProblem p = problem(static_cast<int>(state.range(1)));
+  CaptureProblem p = problem(static_cast<int>(state.range(1)));
+  p.bounds.free_terminal_time = state.range(2) == 1;
+  p.bounds.tf_min = 10.0;
+  p.bounds.tf_max = 60.0;
   GradientOptions o;
   o.metric_update = state.range(0) == 0 ? Metric::kFixed : Metric::kQuasiNewton;
   o.max_iterations = 300;
   GradientResult r;
-  for (auto _ : state) r = minimize_capture(p, p.grid.constant(p.criterion.trim), o);
+  for (auto _ : state) r = minimize_capture(p, p.constant(p.criterion.trim), o);
   const nav::IlsDeviation d = nav::ils_deviation(r.evaluation.xf.segment<3>(kXg), p.criterion.ils);
   state.counters["iterations"] = static_cast<double>(r.history.size() - 1);
   state.counters["forward_passes"] = r.evaluations;
@@ -45,13 +49,15 @@ void BM_CaptureH1(benchmark::State& state) {
   state.counters["residual"] = r.history.back().stationarity / r.history.front().stationarity;
   state.counters["er_deg"] = d.glideslope / units::kDeg;
   state.counters["ek_deg"] = d.localizer / units::kDeg;
+  state.counters["tf"] = p.grid_of(r.theta).tf;
 }
-// {metric: 0 fixed ([A]), 1 quasi-Newton} × {intervals}
+// {metric: 0 fixed ([A]), 1 quasi-Newton} × {intervals} × {tf: 0 fixed at 30 s, 1 free from 30 s}
 BENCHMARK(BM_CaptureH1)
-    ->Args({1, 10})
-    ->Args({1, 20})
-    ->Args({0, 10})
-    ->ArgNames({"quasi_newton", "intervals"})
+    ->Args({1, 10, 0})
+    ->Args({1, 20, 0})
+    ->Args({0, 10, 0})
+    ->Args({1, 10, 1})
+    ->ArgNames({"quasi_newton", "intervals", "free_tf"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -148,6 +148,33 @@ TEST_F(Trajopt, AShortRequestIsAnsweredWhileALongCaptureIsInFlight) {
   EXPECT_GT(capture.compute_seconds(), quick.compute_seconds());
 }
 
+// Issue 17: a free terminal time and bounded ailerons on the wire — tf and the parameters held at a bound come back
+// as results, and every aileron node is within its bound.
+TEST_F(Trajopt, ACaptureWithAFreeTerminalTimeAndBoundedAileronsAnswersTheTimeItChose) {
+  const Reply r = client_->call(make_request("glideslope_capture", {{"intervals", 4},
+                                                                    {"free_tf", 1},
+                                                                    {"tf_min", 15},
+                                                                    {"tf_max", 40},
+                                                                    {"dA_min", -0.15},
+                                                                    {"dA_max", 0.15},
+                                                                    {"max_iterations", 60},
+                                                                    {"samples", 10}}),
+                                60s);
+  ASSERT_EQ(r.status(), "ok") << r.message();
+  std::map<std::string, double> results;
+  for (std::size_t i = 0; i < r.result_names().size(); ++i) results[r.result_names()[i].to_string()] = r.result_values()[i];
+  ASSERT_TRUE(results.count("tf") && results.count("held"));
+  EXPECT_GE(results["tf"], 15.0);
+  EXPECT_LE(results["tf"], 40.0);
+  EXPECT_NE(results["tf"], 30.0);  // it moved from its start
+  EXPECT_DOUBLE_EQ(r.t().back(), results["tf"]);  // the trajectory spans the chosen time
+  ASSERT_EQ(r.controls().size(), 4u * 5u);        // the nodes only
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_GE(r.controls()[4 * k + landsim::kAileron], -0.15);
+    EXPECT_LE(r.controls()[4 * k + landsim::kAileron], 0.15);
+  }
+}
+
 TEST_F(Trajopt, LandsimOptimizeFromTheShellPrintsTheProgram) {
   const std::string dir = harness::temp_dir();
   const std::vector<std::string> ship{bin("landsim"), "optimize", "ship_guidance", "--param",

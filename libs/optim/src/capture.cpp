@@ -22,14 +22,15 @@ using namespace detail;
 
 // What the right-hand sides need; the Jacobians are cached per (t, x) since fB and fQB ask at the same point.
 struct Context {
-  Context(const CaptureProblem& p, const Eigen::VectorXd& th) : problem(p), theta(th) {}
+  Context(const CaptureProblem& p, const Eigen::VectorXd& th) : problem(p), theta(th), grid(p.grid_of(th)) {}
   const CaptureProblem& problem;
   const Eigen::VectorXd& theta;
+  const ControlGrid grid;  // with θ's tf
   double cached_t = std::nan("");
   State cached_x = State::Constant(std::nan(""));
   airframe::Linearization lin;
 
-  Controls u(double t) const { return problem.grid.at(theta, t); }
+  Controls u(double t) const { return grid.at(theta, t); }
   State f(double t, const State& x) const {
     return airframe::derivative<double>(x, u(t), problem.environment, *problem.aircraft, *problem.configuration,
                                         problem.model);
@@ -84,21 +85,27 @@ int adjoint_rhs(sunrealtype t, N_Vector y, N_Vector yb, N_Vector ybdot, void* us
   return 0;
 }
 
-// Backward quadratures, the gradients of J and Ψ in θ. CVODES integrates q̇B from tf down to 0, so
-// qB(0) = −∫ q̇B dt: the integrands enter with a minus sign.
-int gradient_quadrature(sunrealtype t, N_Vector y, N_Vector yb, N_Vector qbdot, void* user) {
+// Backward quadratures for the gradients of J and Ψ in θ. The integrand of node k is φ_k(t)·h(t) with
+// h = [∂L/∂u + pᵀ∂f/∂u, (R_iᵀ ∂f/∂u)_i] (4 × 6 values); φ_k is linear on each interval, so ∫φ_k h over an
+// interval follows from the moments ∫h dt and ∫t·h dt over it: 48 quadratures, read at the nodes, instead of
+// 6·4(N+1) of which all but 48 are zero at any time (CVODES's vector work per step grows with their number).
+// With a free terminal time, 6 more: ∫H dt = ∫(L + pᵀf) dt and ∫R_iᵀf dt (the tf derivatives times tf).
+// CVODES integrates q̇B from tf down to 0, so qB(t) = −∫_tf^t q̇B = ∫_t^tf h: the integrands enter with a minus sign.
+constexpr int kMomentWidth = kControlSize * (1 + kConstraintSize);  // h's 24 values
+constexpr int kTimeWidth = 1 + kConstraintSize;
+int gradient_moments(sunrealtype t, N_Vector y, N_Vector yb, N_Vector qbdot, void* user) {
   const AdjointPoint a = adjoint_point(t, y, yb, user);
-  const Controls hu = a.c.problem.criterion.running_control_gradient(a.c.u(t)) + a.lin.b.transpose() * a.p;
-  const Eigen::Matrix<double, kControlSize, kConstraintSize> ru = a.lin.b.transpose() * a.r;
-  const ControlGrid::Locus l = a.c.problem.grid.locate(t);
-  const Eigen::Index np = a.c.theta.size();
+  const Controls u = a.c.u(t);
+  Eigen::Matrix<double, kControlSize, 1 + kConstraintSize> h;
+  h.col(0) = a.c.problem.criterion.running_control_gradient(u) + a.lin.b.transpose() * a.p;
+  h.rightCols<kConstraintSize>() = a.lin.b.transpose() * a.r;
   auto q = view(qbdot);
-  q.setZero();
-  for (int side = 0; side < 2; ++side) {
-    const double phi = side == 0 ? 1.0 - l.w : l.w;
-    const Eigen::Index at = kControlSize * (l.k + side);
-    q.segment<kControlSize>(at) = -phi * hu;
-    for (int i = 0; i < kConstraintSize; ++i) q.segment<kControlSize>((i + 1) * np + at) = -phi * ru.col(i);
+  q.head<kMomentWidth>() = -h.reshaped();
+  q.segment<kMomentWidth>(kMomentWidth) = -t * h.reshaped();
+  if (a.c.problem.bounds.free_terminal_time) {
+    const State f = a.c.f(t, a.x);
+    q[2 * kMomentWidth] = -(a.c.problem.criterion.running(a.x, u) + a.p.dot(f));
+    q.segment<kConstraintSize>(2 * kMomentWidth + 1) = -(a.r.transpose() * f);
   }
   return 0;
 }
@@ -120,12 +127,42 @@ void validate(const CaptureProblem& p, const Eigen::VectorXd& theta) {
   if (p.aircraft == nullptr || p.configuration == nullptr)
     throw std::invalid_argument("CaptureProblem: aircraft and configuration are required");
   if (!(p.grid.tf > 0) || p.grid.intervals < 1) throw std::invalid_argument("CaptureProblem: need tf > 0, N ≥ 1");
-  if (theta.size() != p.grid.parameters())
-    throw std::invalid_argument("CaptureProblem: θ has " + std::to_string(theta.size()) + " entries, the grid " +
-                                std::to_string(p.grid.parameters()));
+  if (theta.size() != p.parameters())
+    throw std::invalid_argument("CaptureProblem: θ has " + std::to_string(theta.size()) + " entries, the problem " +
+                                std::to_string(p.parameters()));
+  const DecisionBounds& b = p.bounds;
+  if (!(b.lower.array() <= b.upper.array()).all() || !(b.tf_min >= 0) || !(b.tf_min <= b.tf_max))
+    throw std::invalid_argument("CaptureProblem: bounds with lower > upper, or not 0 ≤ tf_min ≤ tf_max");
+  if (b.free_terminal_time && !(theta[theta.size() - 1] > 0 && std::isfinite(theta[theta.size() - 1])))
+    throw std::invalid_argument("CaptureProblem: θ's terminal time must be positive and finite");
 }
 
 }  // namespace
+
+Eigen::VectorXd CaptureProblem::constant(const Controls& u) const {
+  Eigen::VectorXd theta(parameters());
+  theta.head(grid.parameters()) = grid.constant(u);
+  if (bounds.free_terminal_time) theta[theta.size() - 1] = grid.tf;
+  return theta;
+}
+
+ControlGrid CaptureProblem::grid_of(const Eigen::VectorXd& theta) const {
+  ControlGrid g = grid;
+  if (bounds.free_terminal_time) g.tf = theta[theta.size() - 1];
+  return g;
+}
+
+Eigen::VectorXd CaptureProblem::lower() const {
+  Eigen::VectorXd v = constant(bounds.lower);
+  if (bounds.free_terminal_time) v[v.size() - 1] = bounds.tf_min;
+  return v;
+}
+
+Eigen::VectorXd CaptureProblem::upper() const {
+  Eigen::VectorXd v = constant(bounds.upper);
+  if (bounds.free_terminal_time) v[v.size() - 1] = bounds.tf_max;
+  return v;
+}
 
 CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airframe::Configuration& configuration,
                                   const State& x0, double tf, int intervals, const CriterionWeights& weights,
@@ -149,16 +186,16 @@ CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airf
 
 CaptureEvaluation evaluate_capture(const CaptureProblem& p, const Eigen::VectorXd& theta, bool gradient) {
   validate(p, theta);
-  const double tf = p.grid.tf;
   const IntegrationTolerances& tol = p.tolerances;
   Context context(p, theta);
+  const double tf = context.grid.tf;
   Cvodes s;
   N_Vector y = s.vector(kStateSize);
   view(y) = p.x0;
   configure_forward(s, context, y, tol, tf);
   N_Vector q = s.vector(1);
   check(CVodeQuadInit(s.mem, running_cost, q), "CVodeQuadInit");
-  check(CVodeQuadSStolerances(s.mem, tol.relative, tol.adjoint_absolute), "CVodeQuadSStolerances");
+  check(CVodeQuadSStolerances(s.mem, tol.relative, tol.cost_absolute), "CVodeQuadSStolerances");
   check(CVodeSetQuadErrCon(s.mem, SUNTRUE), "CVodeSetQuadErrCon");
 
   sunrealtype t = 0;
@@ -188,22 +225,41 @@ CaptureEvaluation evaluate_capture(const CaptureProblem& p, const Eigen::VectorX
   b.head<kStateSize>() = p.criterion.terminal_gradient(e.xf);
   for (int i = 0; i < kConstraintSize; ++i) b[kStateSize * (1 + i) + kConstrainedStates[i]] = 1.0;
   check(CVodeInitB(s.mem, which, adjoint_rhs, tf, yb), "CVodeInitB");
-  check(CVodeSStolerancesB(s.mem, which, tol.relative, tol.adjoint_absolute), "CVodeSStolerancesB");
+  check(CVodeSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeSStolerancesB");
   check(CVodeSetUserDataB(s.mem, which, &context), "CVodeSetUserDataB");
   check(CVodeSetNonlinearSolverB(s.mem, which, s.fixed_point(yb)), "CVodeSetNonlinearSolverB");
   check(CVodeSetMaxNumStepsB(s.mem, which, tol.max_steps), "CVodeSetMaxNumStepsB");
-  const Eigen::Index np = theta.size();
-  N_Vector qb = s.vector((1 + kConstraintSize) * np);
-  check(CVodeQuadInitB(s.mem, which, gradient_quadrature, qb), "CVodeQuadInitB");
-  check(CVodeQuadSStolerancesB(s.mem, which, tol.relative, tol.adjoint_absolute), "CVodeQuadSStolerancesB");
-  check(CVodeSetQuadErrConB(s.mem, which, SUNTRUE), "CVodeSetQuadErrConB");
-  check(CVodeB(s.mem, 0.0, CV_NORMAL), "CVodeB");
-  check(CVodeGetB(s.mem, which, &t, yb), "CVodeGetB");
-  check(CVodeGetQuadB(s.mem, which, &t, qb), "CVodeGetQuadB");
+  const bool free_tf = p.bounds.free_terminal_time;
+  N_Vector qb = s.vector(2 * kMomentWidth + (free_tf ? kTimeWidth : 0));
+  check(CVodeQuadInitB(s.mem, which, gradient_moments, qb), "CVodeQuadInitB");
+  check(CVodeQuadSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeQuadSStolerancesB");
+  check(CVodeSetQuadErrConB(s.mem, which, SUNFALSE), "CVodeSetQuadErrConB");  // the steps of p and R
+  // The moments at each node, from tf down to 0 (CVODES's interpolation between its steps); interval k's
+  // contributions to nodes k and k+1: φ_k = (t_{k+1} − t)/Δ, φ_{k+1} = (t − t_k)/Δ.
+  const ControlGrid& grid = context.grid;
+  const Eigen::Index np = theta.size();  // the nodes' 4(N+1), and tf when free
+  Eigen::VectorXd g = Eigen::VectorXd::Zero((1 + kConstraintSize) * np);
+  Eigen::VectorXd after = Eigen::VectorXd::Zero(view(qb).size());  // the moments from t_{k+1} to tf
+  for (int k = grid.intervals - 1; k >= 0; --k) {
+    const double tk = grid.spacing() * k, tk1 = k + 1 == grid.intervals ? tf : grid.spacing() * (k + 1);
+    check(CVodeB(s.mem, tk, CV_NORMAL), "CVodeB");
+    check(CVodeGetQuadB(s.mem, which, &t, qb), "CVodeGetQuadB");
+    const Eigen::VectorXd here = view(qb);
+    const Eigen::VectorXd m0 = here.head<kMomentWidth>() - after.head<kMomentWidth>();  // ∫h over the interval, ∫t·h:
+    const Eigen::VectorXd m1 = here.segment<kMomentWidth>(kMomentWidth) - after.segment<kMomentWidth>(kMomentWidth);
+    const Eigen::VectorXd left = (tk1 * m0 - m1) / (tk1 - tk), right = (m1 - tk * m0) / (tk1 - tk);
+    for (int c = 0; c <= kConstraintSize; ++c) {  // c = 0: J; c = i + 1: Ψ_i
+      g.segment<kControlSize>(c * np + kControlSize * k) += left.segment<kControlSize>(kControlSize * c);
+      g.segment<kControlSize>(c * np + kControlSize * (k + 1)) += right.segment<kControlSize>(kControlSize * c);
+    }
+    after = here;
+  }
+  check(CVodeGetB(s.mem, which, &t, yb), "CVodeGetB");  // p(0)
+  if (free_tf)
+    for (int c = 0; c <= kConstraintSize; ++c) g[c * np + np - 1] = after[2 * kMomentWidth + c] / tf;
 
   e.has_gradient = true;
   e.adjoint_initial = view(yb).head<kStateSize>();
-  const auto g = view(qb);
   e.cost_gradient = g.head(np);
   e.constraint_jacobian.resize(kConstraintSize, np);
   for (int i = 0; i < kConstraintSize; ++i) e.constraint_jacobian.row(i) = g.segment((i + 1) * np, np).transpose();
@@ -217,11 +273,11 @@ std::vector<CaptureSample> simulate_capture(const CaptureProblem& p, const Eigen
   Cvodes s;
   N_Vector y = s.vector(kStateSize);
   view(y) = p.x0;
-  configure_forward(s, context, y, p.tolerances, p.grid.tf);
+  configure_forward(s, context, y, p.tolerances, context.grid.tf);
   std::vector<CaptureSample> out;
   out.push_back({0.0, p.x0, context.u(0.0)});
   for (int i = 1; i <= samples; ++i) {
-    const double tout = p.grid.tf * i / samples;
+    const double tout = context.grid.tf * i / samples;
     sunrealtype t = 0;
     check(CVode(s.mem, tout, y, &t, CV_NORMAL), "CVode");
     out.push_back({t, state_of(y), context.u(t)});

@@ -1,9 +1,12 @@
 #include "landsim/optim/gradient_method.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace landsim::optim {
 
@@ -13,13 +16,25 @@ double psi_norm(const ConstraintVector& psi, const ConstraintVector& scale) {
 
 namespace {
 
-// W0_θ⁻¹ as a diagonal: node k, control j ↦ 1 / (W_j · ∫φ_k dt).
-Eigen::VectorXd inverse_metric(const ControlGrid& grid, const Controls& w) {
-  if ((w.array() <= 0).any()) throw std::invalid_argument("minimize_capture: the metric W must be positive");
-  Eigen::VectorXd m(grid.parameters());
-  for (int k = 0; k < grid.nodes(); ++k)
-    m.segment<kControlSize>(kControlSize * k) = w.cwiseInverse() / grid.node_weight(k);
+// W0_θ⁻¹ as a diagonal: node k, control j ↦ 1 / (W_j · ∫φ_k dt); a free tf ↦ 1 / W_tf.
+Eigen::VectorXd inverse_metric(const CaptureProblem& p, const Controls& w, double w_tf) {
+  if ((w.array() <= 0).any() || !(w_tf > 0)) throw std::invalid_argument("minimize_capture: the metric W must be positive");
+  Eigen::VectorXd m(p.parameters());
+  for (int k = 0; k < p.grid.nodes(); ++k)
+    m.segment<kControlSize>(kControlSize * k) = w.cwiseInverse() / p.grid.node_weight(k);
+  if (p.bounds.free_terminal_time) m[m.size() - 1] = 1.0 / w_tf;
   return m;
+}
+
+// The metric restricted to the parameters not held at a bound (their rows and columns zero): they do not move.
+Eigen::MatrixXd free_part(const Eigen::MatrixXd& winv, const std::vector<bool>& held) {
+  Eigen::MatrixXd w = winv;
+  for (Eigen::Index i = 0; i < w.rows(); ++i)
+    if (held[i]) {
+      w.row(i).setZero();
+      w.col(i).setZero();
+    }
+  return w;
 }
 
 using Matrix5 = Eigen::Matrix<double, kConstraintSize, kConstraintSize>;
@@ -52,19 +67,32 @@ Direction direction(const CaptureEvaluation& e, const Eigen::MatrixXd& winv, dou
   return d;
 }
 
+// The minimum-norm step in the metric W⁻¹ that takes G·δθ to −Ψ: −W⁻¹Gᵀ(G W⁻¹ Gᵀ)⁻¹Ψ.
+Eigen::VectorXd restoration(const ConstraintJacobian& G, const Eigen::MatrixXd& winv, const ConstraintVector& psi) {
+  const Eigen::MatrixXd wG = winv * G.transpose();
+  return -(wG * Eigen::LDLT<Matrix5>(G * wG).solve(psi));
+}
+
 }  // namespace
 
 GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::VectorXd& theta0,
                                 const GradientOptions& o) {
   const CriterionWeights& k = problem.criterion.k;
   const Controls metric = o.metric.value_or(Controls(2 * k.k4, 2 * k.k5, 2 * k.k6, 2 * k.k7));
-  const Eigen::VectorXd w0inv = inverse_metric(problem.grid, metric);
+  const Eigen::VectorXd w0inv = inverse_metric(problem, metric, o.terminal_time_metric);
   const bool bfgs = o.metric_update == Metric::kQuasiNewton;
   const Eigen::MatrixXd w0 = w0inv.asDiagonal();
   Eigen::MatrixXd winv = w0;  // W_θ⁻¹ up to the scale s (kFixed) or the BFGS estimate
+  // The box of θ (issue 17): a start outside it is moved onto it, and every trial point is projected onto it.
+  const Eigen::VectorXd lower = problem.lower(), upper = problem.upper();
+  const auto project = [&](const Eigen::VectorXd& theta) { return theta.cwiseMax(lower).cwiseMin(upper).eval(); };
+  const Eigen::Index controls = problem.grid.parameters();
 
   GradientResult r;
-  r.theta = theta0;
+  if (theta0.size() != problem.parameters())
+    throw std::invalid_argument("minimize_capture: θ0 has " + std::to_string(theta0.size()) + " entries, the problem " +
+                                std::to_string(problem.parameters()));
+  r.theta = project(theta0);
   r.evaluation = evaluate_capture(problem, r.theta, true);
   r.evaluations = 1;
   double s = 0;  // set from the first gradient
@@ -83,14 +111,37 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     const ConstraintJacobian& G = e.constraint_jacobian;
     if (s == 0) {  // the first cost-descent step moves no node by more than initial_control_step
       const Direction d0 = direction(e, winv, o.epsilon);
-      const double peak = d0.descent.cwiseAbs().maxCoeff();
+      const double peak = d0.descent.head(controls).cwiseAbs().maxCoeff();
       s = peak > 0 ? o.initial_control_step / peak : 1.0;
       if (bfgs) {  // the estimate carries the scale from here on
         winv *= s;
         s = 1.0;
       }
     }
-    const Direction dir = direction(e, winv, o.epsilon);
+    // The active set: a parameter at a bound is held there while the step would take it out of the box (gradient
+    // projection on bounds, Nocedal & Wright, Numerical Optimization, 2nd ed., §16.7), the others move.
+    std::vector<bool> held(static_cast<std::size_t>(r.theta.size()), false);
+    Direction dir;
+    // A free tf takes part in the descent, not in the restoration of Ψ: in a metric where tf is cheap to move, the
+    // minimum-norm restoration would move tf alone (Ψ depends on it strongly: dVz1/dtf ≈ 0.13 m/s² from H1).
+    Eigen::MatrixXd restore_metric;
+    for (bool more = true; more;) {
+      dir = direction(e, free_part(winv, held), o.epsilon);
+      std::vector<bool> restore_held = held;
+      if (problem.bounds.free_terminal_time) restore_held.back() = true;
+      restore_metric = free_part(winv, restore_held);
+      if (problem.bounds.free_terminal_time) {
+        const Direction by_controls = direction(e, restore_metric, o.epsilon);
+        dir.restore = by_controls.restore;
+        dir.restore_nu = by_controls.restore_nu;
+      }
+      const Eigen::VectorXd step = s * dir.descent + dir.restore;
+      more = false;
+      for (Eigen::Index i = 0; i < step.size(); ++i)
+        if (!held[i] && ((r.theta[i] <= lower[i] && step[i] < 0) || (r.theta[i] >= upper[i] && step[i] > 0)))
+          held[i] = more = true;
+    }
+    r.held = static_cast<int>(std::count(held.begin(), held.end(), true));
     const ConstraintVector& nu0 = dir.nu0;
     const Eigen::VectorXd& descent = dir.descent;
     const Eigen::VectorXd& restore = dir.restore;
@@ -102,7 +153,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     rec.cost = e.cost;
     rec.psi_norm = psi_norm(e.psi, o.psi_scale);
     rec.projected_gradient = dir.projected_gradient;
-    rec.stationarity = bfgs ? direction(e, w0, o.epsilon).projected_gradient : dir.projected_gradient;
+    rec.stationarity = bfgs ? direction(e, free_part(w0, held), o.epsilon).projected_gradient : dir.projected_gradient;
     if (it == 0) stationarity0 = rec.stationarity;
 
     const bool feasible = rec.psi_norm <= o.psi_tolerance;
@@ -132,15 +183,31 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
 
     double alpha = 1.0;
     bool accepted = false;
+    const Eigen::VectorXd theta_before = r.theta;
+    const auto acceptable = [&](const CaptureEvaluation& et, double a) {
+      return merit(et) <= m0 + 1e-4 * a * std::min(slope, 0.0);
+    };
     for (int bt = 0; bt <= o.max_backtracks; ++bt, alpha *= 0.5) {
-      const Eigen::VectorXd trial = r.theta + alpha * delta;
+      const Eigen::VectorXd trial = project(r.theta + alpha * delta);
       ++r.evaluations;
       try {
         const CaptureEvaluation et = evaluate_capture(problem, trial, false);
-        if (merit(et) <= m0 + 1e-4 * alpha * std::min(slope, 0.0)) {
+        if (acceptable(et, alpha)) {
           accepted = true;
           r.theta = trial;
           break;
+        }
+        if (bt == 0 && bfgs && o.second_order_correction) {
+          // A full step that the penalty refuses for Ψ's curvature (the Maratos effect): restore Ψ at the trial
+          // point with this point's G before backtracking (Nocedal & Wright, Numerical Optimization §15.6).
+          const Eigen::VectorXd corrected = project(trial + restoration(G, restore_metric, et.psi));
+          ++r.evaluations;
+          if (acceptable(evaluate_capture(problem, corrected, false), 1.0)) {
+            accepted = true;
+            r.theta = corrected;
+            ++r.corrections;
+            break;
+          }
         }
       } catch (const std::runtime_error&) {
         // a diverging trial counts as a failure
@@ -158,7 +225,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     ++r.evaluations;
     if (bfgs) {
       // Inverse BFGS on the gradient of the Lagrangian J + νᵀΨ (ν of this step); skipped without curvature.
-      const Eigen::VectorXd d = alpha * delta;
+      const Eigen::VectorXd d = r.theta - theta_before;
       const Eigen::VectorXd y =
           next.cost_gradient - g + (next.constraint_jacobian - G).transpose() * nu;
       const double dy = d.dot(y);

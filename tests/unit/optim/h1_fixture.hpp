@@ -41,8 +41,10 @@ inline SolvedCapture solve_h1_capture(bool tight) {
   out.options.max_iterations = 300;
   if (tight) {
     out.problem.tolerances.relative = 1e-12;
+    out.problem.tolerances.adjoint_relative = 1e-12;
     out.problem.tolerances.absolute *= 1e-2;
-    out.problem.tolerances.adjoint_absolute *= 1e-2;
+    out.problem.tolerances.cost_absolute *= 1e-2;
+    out.problem.tolerances.adjoint_absolute = 1e-14;
     out.options.cost_tolerance = 1e-10;
     out.options.stationarity_tolerance = 1e-10;
   }

@@ -1,5 +1,5 @@
-// SPEC §11: the CVODES adjoint gradients of J and of each Ψ_i in the control parameters equal central finite
-// differences (relative error ≤ 1e-5).
+// SPEC §11: the CVODES adjoint gradients of J and of each Ψ_i in the control parameters (and a free terminal time)
+// equal central finite differences (relative error ≤ 1e-5).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -14,7 +14,7 @@ namespace {
 
 // A control history with every channel moving, so that every term of f, L and Ψ is exercised.
 Eigen::VectorXd manoeuvring_controls(const CaptureProblem& p) {
-  Eigen::VectorXd theta = p.grid.constant(p.criterion.trim);
+  Eigen::VectorXd theta = p.constant(p.criterion.trim);
   for (int k = 0; k < p.grid.nodes(); ++k) {
     const double s = std::sin(1.3 * k + 0.4);
     theta.segment<kControlSize>(kControlSize * k) += Controls(0.03 * s, 0.01 * std::cos(k), -0.01 * s, 0.02 * s);
@@ -29,7 +29,7 @@ void expect_gradient_equals_finite_differences(const CaptureProblem& p) {
   const Eigen::Index n = theta.size();
   Eigen::VectorXd dj(n);
   ConstraintJacobian dpsi(kConstraintSize, n);
-  const double h = 1e-4;  // throttle fraction or rad
+  const double h = 1e-4;  // throttle fraction, rad or s
   for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::VectorXd tp = theta, tm = theta;
     tp[i] += h;
@@ -53,6 +53,14 @@ TEST(CaptureGradient, AdjointEqualsFiniteDifferencesWithTheSeedWeights) {
   expect_gradient_equals_finite_differences(optim_test::h1_problem(30.0, 4));
 }
 
+// Issue 17: tf as the last parameter, dJ/dtf = (1/tf)∫(L + pᵀf) dt and dΨ_i/dtf = (1/tf)∫R_iᵀf dt (capture.hpp).
+TEST(CaptureGradient, AdjointEqualsFiniteDifferencesWithAFreeTerminalTime) {
+  CaptureProblem p = optim_test::h1_problem(25.0, 4);
+  p.bounds.free_terminal_time = true;
+  ASSERT_EQ(p.parameters(), p.grid.parameters() + 1);
+  expect_gradient_equals_finite_differences(p);
+}
+
 TEST(CaptureGradient, AdjointEqualsFiniteDifferencesInWindWithThePrintedMomentEquations) {
   CaptureProblem p = optim_test::h1_problem(20.0, 5);
   p.environment.wind = {-5.0, 0.0, 3.0};
@@ -73,7 +81,7 @@ TEST(CaptureGradient, TheAdjointAtTheStartIsTheSensitivityToTheInitialState) {
     pp.x0[i] += h;
     pm.x0[i] -= h;
     const double fd = (evaluate_capture(pp, theta, false).cost - evaluate_capture(pm, theta, false).cost) / (2 * h);
-    // (the floor: the adjoint's absolute tolerance 1e-12 accumulated over tf, and the FD noise)
+    // (the floor: the adjoint's absolute tolerance 1e-10 accumulated over tf, and the FD noise)
     EXPECT_NEAR(e.adjoint_initial[i], fd, 1e-4 * std::abs(fd) + 1e-9) << kStateNames[i];
   }
 }
@@ -81,6 +89,19 @@ TEST(CaptureGradient, TheAdjointAtTheStartIsTheSensitivityToTheInitialState) {
 TEST(CaptureGradient, RejectsAMismatchedParameterVector) {
   const CaptureProblem p = optim_test::h1_problem(10.0, 3);
   EXPECT_THROW(evaluate_capture(p, Eigen::VectorXd::Zero(5), true), std::invalid_argument);
+}
+
+TEST(CaptureGradient, RejectsCrossedBoundsAndANonPositiveFreeTerminalTime) {
+  CaptureProblem p = optim_test::h1_problem(10.0, 3);
+  p.bounds.lower[3] = 0.1;
+  p.bounds.upper[3] = -0.1;
+  EXPECT_THROW(evaluate_capture(p, p.constant(p.criterion.trim), false), std::invalid_argument);
+  p.bounds = {};
+  p.bounds.free_terminal_time = true;
+  Eigen::VectorXd theta = p.constant(p.criterion.trim);
+  theta[theta.size() - 1] = -1.0;
+  EXPECT_THROW(evaluate_capture(p, theta, false), std::invalid_argument);
+  EXPECT_THROW(evaluate_capture(p, p.grid.constant(p.criterion.trim), false), std::invalid_argument);  // no tf
 }
 
 }  // namespace

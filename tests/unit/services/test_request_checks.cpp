@@ -114,4 +114,29 @@ TEST(RequestChecks, GlideslopeAndIdentifyRefuseNonsense) {
   EXPECT_THROW(check_identify_criterion(identify, {1.0, 2.0}), RequestError);
 }
 
+// Issue 17: the bounds of each control and a free terminal time, checked before anything is solved.
+TEST(RequestChecks, GlideslopeCaptureTakesBoundsAndAFreeTerminalTime) {
+  NamedParameters p = named("glideslope_capture", {{"dA_min", -0.2}, {"dA_max", 0.2}, {"free_tf", 1}, {"tf_max", 45}});
+  const CaptureRequest r = check_glideslope_capture(p);
+  EXPECT_EQ(r.bounds.lower[kAileron], -0.2);
+  EXPECT_EQ(r.bounds.upper[kAileron], 0.2);
+  EXPECT_TRUE(std::isinf(r.bounds.upper[kThrottle]));
+  EXPECT_TRUE(r.bounds.free_terminal_time);
+  EXPECT_EQ(r.bounds.tf_max, 45.0);
+  const std::vector<std::pair<Parameters, std::string>> bad{
+      {{{"dB_min", 0.1}, {"dB_max", -0.1}}, "'dB_min', 'dB_max'"},
+      {{{"free_tf", 1}, {"tf_max", 20}}, "tf_min ≤ tf ≤ tf_max"},  // tf's 30 s start above its bound
+      {{{"free_tf", 2}}, "'free_tf'"},
+      {{{"dT_max", std::nan("")}}, "'dT_max'"}};
+  for (const auto& [params, says] : bad) {
+    NamedParameters q = named("glideslope_capture", params);
+    try {
+      check_glideslope_capture(q);
+      ADD_FAILURE() << says;
+    } catch (const RequestError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace

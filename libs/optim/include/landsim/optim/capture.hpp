@@ -8,7 +8,12 @@
 //             Ṙ = −(∂f/∂x)ᵀ R,                          R_ij(tf) = δ(i, Ψ-state j)
 //   gradients dJ/dθ_k = ∫ φ_k·[∂L/∂u + pᵀ ∂f/∂u]ᵀ dt,   dΨ_i/dθ_k = ∫ φ_k·[R_iᵀ ∂f/∂u]ᵀ dt.
 // With ν, p + R·ν is the adjoint of [A] (7) (p_i(tf) = ν_i on the Ψ states, ∂Φ/∂x_i elsewhere).
+// A free terminal time (issue 17; [A] (3)) is one more parameter, tf, the last entry of θ: the controls are
+// functions of t/tf (the grid stretches with tf), so with H = L + pᵀf
+//   dJ/dtf = (1/tf) ∫ H dt,   dΨ_i/dtf = (1/tf) ∫ R_iᵀ f dt,
+// whose zero with ν, dJ/dtf + νᵀ dΨ/dtf = 0, is the discretised problem's transversality condition.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "landsim/airframe/dynamics.hpp"
@@ -20,11 +25,26 @@ namespace landsim::optim {
 struct IntegrationTolerances {
   double relative = 1e-10;
   State absolute = default_absolute();  // forward, per state
-  double adjoint_absolute = 1e-12;      // p, R and the gradient quadratures
+  double cost_absolute = 1e-12;         // the running cost's quadrature
+  // p and R (the gradient quadratures are integrated on their steps): the gradient to ~1e-6 of itself, what the
+  // line search needs (docs/optimization.md "Cost of a gradient"); 1e-10 / 1e-12 cost twice the time.
+  double adjoint_relative = 1e-8;
+  double adjoint_absolute = 1e-10;
   int checkpoint_steps = 100;           // CVodeAdjInit: steps between checkpoints (Hermite interpolation)
   long max_steps = 200000;
 
   static State default_absolute();
+};
+
+// The decision variables' bounds (issue 17): each control's node values within [lower, upper] — so u(t), piecewise
+// linear between them, everywhere —, and with free_terminal_time tf within [tf_min, tf_max].
+struct DecisionBounds {
+  static constexpr double kNone = std::numeric_limits<double>::infinity();
+  Controls lower = Controls::Constant(-kNone);
+  Controls upper = Controls::Constant(kNone);
+  bool free_terminal_time = false;
+  double tf_min = 0;
+  double tf_max = kNone;
 };
 
 struct CaptureProblem {
@@ -33,9 +53,19 @@ struct CaptureProblem {
   airframe::Environment environment;
   airframe::ModelOptions model;
   State x0 = State::Zero();
-  ControlGrid grid;
+  ControlGrid grid;  // with a free terminal time, grid.tf is only the start's: θ's last entry is tf
   Criterion criterion;
   IntegrationTolerances tolerances;
+  DecisionBounds bounds;
+
+  Eigen::Index parameters() const { return grid.parameters() + (bounds.free_terminal_time ? 1 : 0); }
+  // θ holding u constant (and tf = grid.tf when free).
+  Eigen::VectorXd constant(const Controls& u) const;
+  // The grid that θ flies: grid, with θ's tf when the terminal time is free.
+  ControlGrid grid_of(const Eigen::VectorXd& theta) const;
+  // θ's bounds, entry by entry (±∞ where none).
+  Eigen::VectorXd lower() const;
+  Eigen::VectorXd upper() const;
 };
 
 // The capture problem from x0 with the seed's weights: the balance controls δT0…δэ0 are the trim of the aircraft on

@@ -11,6 +11,10 @@
 // Since W is arbitrary ([A]: "произвольная положительно определенная весовая матрица"), the option
 // kQuasiNewton takes W_θ = a BFGS estimate of the Hessian of J + νᵀΨ in θ (the same formulas with a dense W_θ⁻¹,
 // then an SQP step): far fewer iterations on the ill-conditioned capture problem (docs/optimization.md).
+// Issue 17: with the problem's DecisionBounds, θ stays in its box (a parameter at a bound whose step points out is
+// held there for the iteration, every trial point is projected onto the box), and a free tf is one more parameter
+// (metric terminal_time_metric; it descends, the restoration of Ψ is the controls'); a full step that the penalty
+// refuses is tried once more with Ψ restored at the trial point (the second-order correction).
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
@@ -30,6 +34,10 @@ struct GradientIteration;
 struct GradientOptions {
   Metric metric_update = Metric::kFixed;
   std::optional<Controls> metric;  // W per control; none: the Hessian of L in u, 2·(k4, k5, k6, k7)
+  double terminal_time_metric = 1e-5;  // W of a free tf, per s² (docs/optimization.md "Free terminal time")
+  // With kQuasiNewton, after a full step that the penalty refuses, one restoration of Ψ at the trial point before
+  // backtracking ([A]'s fixed-metric method is kept as printed).
+  bool second_order_correction = true;
   double epsilon = 1.0;            // δΨ = −ε·Ψ, 0 < ε ≤ 1 ([A] §2)
   // ‖Ψ‖ is the scaled maximum norm max_i |Ψ_i| / scale_i; converged when ≤ psi_tolerance.
   ConstraintVector psi_scale = (ConstraintVector() << 1.0, 0.01, 0.01, 0.01, 0.01).finished();  // m/s, rad/s ×3, rad
@@ -69,6 +77,8 @@ struct GradientResult {
   ConstraintVector nu = ConstraintVector::Zero();  // the multiplier estimate −I_ΨΨ⁻¹ I_ΨJ at theta ([A] ν)
   std::vector<GradientIteration> history;  // one per iteration, from θ0
   int evaluations = 0;                      // forward passes (each gradient is one forward + one backward)
+  int corrections = 0;                      // full steps accepted after a second-order correction
+  int held = 0;                             // parameters held at a bound in the last iteration (DecisionBounds)
   GradientStatus status = GradientStatus::kMaxIterations;
 };
 
