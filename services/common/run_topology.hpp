@@ -1,6 +1,7 @@
 #pragma once
 // The topology of a scenario's run (libs/dds topology.hpp): a ship service when it has a ship, a pilot service when
-// a vehicle has a pilot, landsim-trajopt when a vehicle flies the anthropocentric trajectory; `landsim host`s when
+// a vehicle has a pilot, landsim-trajopt when a vehicle flies the anthropocentric trajectory or a pilot the §11
+// regulator; `landsim host`s when
 // it is spread over hosts (over_hosts: a deployment with services on other hosts than the orchestrator's).
 #include "landsim/dds/topology.hpp"
 #include "landsim/sim/scenario.hpp"
@@ -15,6 +16,7 @@ inline landsim::dds::Topology run_topology(const sim::Scenario& s, bool over_hos
   for (const auto& v : s.vehicles) {
     shape.pilot = shape.pilot || v.pilot.has_value();
     shape.anthropocentric = shape.anthropocentric || v.anthropocentric;
+    shape.regulator = shape.regulator || (v.pilot && v.pilot->capture_regulator);
     vehicles.push_back(static_cast<unsigned>(v.id));
   }
   return landsim::dds::Topology(shape, vehicles);

@@ -124,7 +124,7 @@ void fly_campaign_run(const sim::Campaign& c, long run, const std::string& dir, 
       return write_rows(c, run, dir, std::move(rows));
     }
   } else {
-    result = sim::run_in_process(s, [](const sim::Sample&) {}, sim::desired_trajectory_solver(s));
+    result = sim::run_in_process(s, [](const sim::Sample&) {}, sim::desired_trajectory_solver(s), sim::regulator_solver(s));
   }
   for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
     const auto& v = result.vehicles[i];

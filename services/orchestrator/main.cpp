@@ -64,7 +64,7 @@ int run_in_process(const sim::Scenario& s, const std::string& out, const std::ve
       next_report += s.end_time / 10.0;
     }
   };
-  const sim::RunResult r = sim::run_in_process(s, sink, sim::desired_trajectory_solver(s));
+  const sim::RunResult r = sim::run_in_process(s, sink, sim::desired_trajectory_solver(s), sim::regulator_solver(s));
   for (auto& [id, w] : csv) w->close();  // every row on the disk (checked) before the summary
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   struct rusage self {};

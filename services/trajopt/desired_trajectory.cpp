@@ -11,8 +11,6 @@
 
 namespace landsim::trajopt {
 
-namespace {
-
 const sim::Vehicle& vehicle_of(const sim::Scenario& s, int id) {
   std::string known;
   for (const sim::Vehicle& v : s.vehicles) {
@@ -21,6 +19,8 @@ const sim::Vehicle& vehicle_of(const sim::Scenario& s, int id) {
   }
   throw RequestError("parameter 'vehicle': no vehicle " + std::to_string(id) + " in " + s.file + " (" + known + ")");
 }
+
+namespace {
 
 // The air of the nominal landing in the landing's axes (sim::nominal_air): given for a deck, still on a runway.
 Eigen::Vector3d nominal_wind(NamedParameters& p, const sim::Vehicle& v) {

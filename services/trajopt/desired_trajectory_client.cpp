@@ -6,6 +6,8 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "client.hpp"
 #include "desired_trajectory_reply.hpp"
@@ -54,6 +56,26 @@ DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& particip
                                              const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout) {
   OptimizationClient client(participant, requester_name(participant));
   return request_desired_trajectory(client, vehicle, nominal_wind, timeout);
+}
+
+pilot::RegulatorPlan request_regulator_plan(OptimizationClient& client, int vehicle, const State& x, double t,
+                                           std::chrono::milliseconds timeout) {
+  const std::string what = "the regulator plan of vehicle " + std::to_string(vehicle) + "'s pilot";
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  if (!client.connect(timeout))
+    throw std::runtime_error(what + ": no landsim-trajopt answers on domain " + std::to_string(client.domain()));
+  std::vector<std::pair<std::string, double>> params{{"vehicle", vehicle}, {"t", t}};
+  for (int i = 0; i < kStateSize; ++i) params.emplace_back(std::string(kStateNames[i]), x[i]);
+  const std::string id = client.send(make_request("pilot_regulator", params));
+  Reply r;
+  try {
+    r = client.await(id, std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                                   deadline - std::chrono::steady_clock::now())));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(what + ": " + e.what());
+  }
+  if (r.status() != "ok") throw std::runtime_error(what + ": landsim-trajopt refused: " + r.message().to_string());
+  return regulator_plan_of(r);
 }
 
 std::string requester_name(const landsim::dds::Participant& participant) {

@@ -1,13 +1,14 @@
 #pragma once
 // A run's service asks landsim-trajopt for a vehicle's desired trajectory (SPEC §13; issue 11: solved once per run,
 // by trajopt, before the first step is granted), on the service's own participant (docs/trajopt.md,
-// "desired_trajectory"). The answer is sim::desired_trajectory's for that vehicle in that nominal air, bit for bit.
+// "desired_trajectory"), or for its pilot's regulator plan at a takeover ("pilot_regulator"). The answer is sim::desired_trajectory's for that vehicle in that nominal air, bit for bit.
 #include <Eigen/Core>
 
 #include <chrono>
 #include <string>
 
 #include "landsim/control/desired_trajectory.hpp"
+#include "landsim/pilot/regulator_plan.hpp"
 #include "client.hpp"
 #include "landsim/dds/participant.hpp"
 
@@ -37,6 +38,12 @@ DesiredTrajectory await_desired_trajectory(OptimizationClient& client, const Pen
 // The same with a client of its own on the participant, for one request.
 DesiredTrajectory request_desired_trajectory(landsim::dds::Participant& participant, int vehicle,
                                              const Eigen::Vector3d& nominal_wind, std::chrono::milliseconds timeout);
+// Issue 17: the §11 regulator's plan of the vehicle's pilot taking over in state x at the run's time t
+// (pilot_regulator {vehicle, Vx1 … Zg, t}); sim::pilot_regulator_plan's bit for bit. Throws as
+// request_desired_trajectory.
+pilot::RegulatorPlan request_regulator_plan(OptimizationClient& client, int vehicle, const State& x, double t,
+                                           std::chrono::milliseconds timeout);
+
 // A requester name unique among the processes and clients of a run.
 std::string requester_name(const landsim::dds::Participant& participant);
 

@@ -1,5 +1,6 @@
 #include "desired_trajectory_reply.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -7,16 +8,19 @@ namespace landsim::trajopt {
 
 namespace {
 
-std::runtime_error malformed(const Reply& r, const std::string& what) {
-  return std::runtime_error("desired_trajectory reply '" + r.request_id().to_string() + "': " + what);
+std::runtime_error malformed(const Reply& r, const std::string& what, const char* kind = "desired_trajectory") {
+  return std::runtime_error(std::string(kind) + " reply '" + r.request_id().to_string() + "': " + what);
 }
 
-double result(const Reply& r, const std::string& name) {
-  if (r.result_names().size() != r.result_values().size()) throw malformed(r, "result_names/result_values of unequal length");
+double result(const Reply& r, const std::string& name, const char* kind = "desired_trajectory") {
+  if (r.result_names().size() != r.result_values().size())
+    throw malformed(r, "result_names/result_values of unequal length", kind);
   for (std::size_t i = 0; i < r.result_names().size(); ++i)
     if (r.result_names()[i].to_string() == name) return r.result_values()[i];
-  throw malformed(r, "no result '" + name + "'");
+  throw malformed(r, "no result '" + name + "'", kind);
 }
+
+constexpr const char* kRegulator = "pilot_regulator";
 
 }  // namespace
 
@@ -50,6 +54,28 @@ control::DesiredTrajectory desired_trajectory_of(const Reply& r) {
                            " samples (equal, at least 2)");
   d.capture = control::CapturePath{r.x(), r.y(), r.controls()};
   return d;
+}
+
+void put_regulator_plan(Reply& r, const pilot::RegulatorPlan& p) {
+  const auto& [start, tf, nodes, converged] = p;  // every field of RegulatorPlan
+  add_results(r, {{"start", start}, {"tf", tf}, {"nodes", static_cast<double>(nodes.size())}, {"converged", converged ? 1.0 : 0.0}});
+  for (const Controls& u : nodes) r.controls().insert(r.controls().end(), u.data(), u.data() + kControlSize);
+}
+
+pilot::RegulatorPlan regulator_plan_of(const Reply& r) {
+  pilot::RegulatorPlan p;
+  p.start = result(r, "start", kRegulator);
+  p.tf = result(r, "tf", kRegulator);
+  const double nodes = result(r, "nodes", kRegulator), converged = result(r, "converged", kRegulator);
+  if (!(p.tf > 0) || !std::isfinite(p.tf) || !std::isfinite(p.start)) throw malformed(r, "tf or start out of range", kRegulator);
+  if (converged != 0 && converged != 1) throw malformed(r, "converged is neither 0 nor 1", kRegulator);
+  p.converged = converged == 1;
+  if (!(nodes >= 2) || nodes != std::floor(nodes) || r.controls().size() != kControlSize * static_cast<std::size_t>(nodes))
+    throw malformed(r, std::to_string(r.controls().size()) + " controls for " + std::to_string(nodes) + " nodes (4 a node, 2 nodes or more)",
+                    kRegulator);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(nodes); ++k)
+    p.nodes.push_back(Eigen::Map<const Controls>(r.controls().data() + kControlSize * k));
+  return p;
 }
 
 }  // namespace landsim::trajopt

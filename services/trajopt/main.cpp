@@ -131,8 +131,10 @@ int main(int argc, char** argv) try {
         if (q.kind() == "glideslope_capture") job = plan_glideslope_capture(q, models);
         else if (q.kind() == "identify_criterion") job = plan_identify_criterion(q, models);
         else if (q.kind() == "desired_trajectory") job = plan_desired_trajectory(q, models);
+        else if (q.kind() == "pilot_regulator") job = plan_pilot_regulator(q, models);
         else throw RequestError("kind: unknown '" + q.kind().to_string() +
-                                "' (ship_guidance | glideslope_capture | identify_criterion | desired_trajectory)");
+                                "' (ship_guidance | glideslope_capture | identify_criterion | desired_trajectory | "
+                                "pilot_regulator)");
         return reply_to(q, "progress", "accepted");
       });
       if (job) workers.push([&answer, &progress, q, job] { answer(q, [&] { return job(progress); }); });

@@ -8,6 +8,7 @@
 
 namespace landsim::sim {
 struct Scenario;
+struct Vehicle;
 }
 
 namespace landsim::trajopt {
@@ -35,5 +36,10 @@ Job plan_identify_criterion(const Request& q, const Models& m);
 // SPEC §13: the anthropocentric desired trajectory of one of the scenario's vehicles (libs/sim desired_trajectory),
 // in the nominal air the requester gives — seconds (a runway capture: three §11 solutions).
 Job plan_desired_trajectory(const Request& q, const Models& m);
+// Issue 17: the §11 regulator's plan of a vehicle's pilot taking over in the state given (libs/sim
+// pilot_regulator_plan) — a fraction of a second: one §11 solution.
+Job plan_pilot_regulator(const Request& q, const Models& m);
+// The scenario's vehicle `id`; RequestError naming the scenario's vehicles when it has none of that id.
+const sim::Vehicle& vehicle_of(const sim::Scenario& s, int id);
 
 }  // namespace landsim::trajopt

@@ -32,9 +32,6 @@ State h1() {
   return x;
 }
 
-constexpr std::array<const char*, kStateSize> kStateUnits{"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
-                                                          "rad", "rad", "rad", "m",     "m",     "m"};
-
 constexpr std::size_t kSampleSize = 1 + kStateSize + kControlSize;
 
 optim::PilotRecord record_of(const std::vector<double>& d) {

@@ -2,6 +2,7 @@
 // The checks of the request kinds (docs/trajopt.md "Request kinds and parameters"), pure — no DDS, no clock: from the
 // named parameters (and the bulk data) to the libraries' problem. A bad request throws RequestError naming the
 // parameter. The service's problems (problems.hpp) and the fuzz target (tests/fuzz) call these.
+#include <array>
 #include <vector>
 
 #include "landsim/core/state.hpp"
@@ -13,6 +14,10 @@
 #include "named_parameters.hpp"
 
 namespace landsim::trajopt {
+
+// The units of the 12 states by kStateNames' order, as the requests give them.
+inline constexpr std::array<const char*, kStateSize> kStateUnits{"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
+                                                                 "rad", "rad", "rad", "m",     "m",     "m"};
 
 // ship_guidance (SPEC §14), answered on the receiving loop: its bounds keep the candidates' search short (the
 // turns onto ψ_П + 2πn up to the best time: about tan γ0 · τ_best / 2π of them), so no request holds the loop.

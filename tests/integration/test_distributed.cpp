@@ -118,6 +118,22 @@ TEST(Distributed, APilotTakeoverGivesTheInProcessHistory) {
   EXPECT_GT(autopilot_after, 10000);
 }
 
+// Issue 17: the pilot takes over at the glideslope capture and flies the §11 regulator, landsim-trajopt solving his
+// plan from the state of that step (pilot_regulator): the in-process history bit for bit, and a landing within the
+// tolerances (the compensatory pilot handed that takeover flies into the ground: docs/pilot-landing.md).
+TEST(Distributed, APilotFlyingTheRegulatorFromTheCaptureGivesTheInProcessHistory) {
+  const std::string dir = temp_dir();
+  std::string text = read_file(scenario_copy(dir, "takeover.yaml"));
+  text.replace(text.find("takeover: {height: 60 m}"), 24, "takeover: {mode: glideslope}");
+  text.replace(text.find("  airspeed: 140 kt\ntakeover"), 18, "  airspeed: 140 kt\n  capture: regulator\n");
+  const std::string file = dir + "/regulator.yaml";
+  std::ofstream(file) << text;
+  expect_equal_histories_to_touchdown_of(file, dir);
+  EXPECT_NE(read_file(dir + "/distributed/pilot.log").find("regulator plan"), std::string::npos);
+  EXPECT_EQ(landed_within_tolerances(read_json(dir + "/distributed/summary.json"), "runway"), 1)
+      << read_file(dir + "/distributed/summary.json");
+}
+
 // issue 13: a misaligned ILS and a loading reach the autopilot, pilot and trajopt services through the scenario file
 // each loads (docs/scenario-file.md "ILS", "Loading"): the anthropocentric takeover flies the in-process history.
 TEST(Distributed, ABiasedIlsAndALoadingGiveTheInProcessHistory) {

@@ -118,6 +118,8 @@ TEST_F(Trajopt, MalformedRequestsGetAnErrorNamingTheProblemAndTheServiceAnswersO
       {unequal, {"names/values"}},
       {make_request("glideslope_capture", {{"intervals", 2.5}}), {"'intervals'", "whole number"}},
       {make_request("glideslope_capture", {{"tf", -3}}), {"'tf'", "outside"}},
+      {make_request("glideslope_capture", {{"free_tf", 1}, {"tf_max", 10}}), {"tf_min ≤ tf ≤ tf_max"}},
+      {make_request("pilot_regulator", {{"vehicle", 1}}), {"'Vx1'", "missing"}},  // the state of the takeover
       {short_record, {"data", "17 a sample"}},
   };
   for (const Bad& b : bad) {
@@ -371,6 +373,36 @@ TEST(DesiredTrajectoryReply, AMalformedReplyIsRefusedNamingTheField) {
       ADD_FAILURE() << says;
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find("'dt-7'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Issue 17: the pilot_regulator reply's layout through CDR, every double back exactly, and a malformed one refused.
+TEST(RegulatorPlanReply, RoundTripsThroughCdrExactlyAndAMalformedOneIsRefused) {
+  landsim::pilot::RegulatorPlan p{89.8 + 1.0 / 3.0, 30.0, {}, true};
+  for (int k = 0; k < 11; ++k) p.nodes.push_back(landsim::Controls(0.1278 + k / 7.0, -0.0, 1e-300, std::nextafter(0.2, 1.0)));
+  Reply r;
+  r.request_id("reg-3");
+  landsim::trajopt::put_regulator_plan(r, p);
+  const auto bytes = landsim::dds::serialized(r);
+  const landsim::pilot::RegulatorPlan back =
+      landsim::trajopt::regulator_plan_of(landsim::dds::deserialized<Reply>(bytes.data(), bytes.size()));
+  EXPECT_EQ(back.start, p.start);
+  EXPECT_EQ(back.tf, p.tf);
+  EXPECT_EQ(back.converged, p.converged);
+  ASSERT_EQ(back.nodes.size(), p.nodes.size());
+  for (std::size_t k = 0; k < p.nodes.size(); ++k) EXPECT_TRUE(back.nodes[k] == p.nodes[k]) << k;
+  Reply short_controls = r, no_tf = r;
+  short_controls.controls().pop_back();
+  no_tf.result_names()[1] = "horizon";
+  for (const auto& [bad, says] : std::vector<std::pair<Reply, std::string>>{{short_controls, "43 controls for 11"},
+                                                                            {no_tf, "no result 'tf'"}}) {
+    try {
+      landsim::trajopt::regulator_plan_of(bad);
+      ADD_FAILURE() << says;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("pilot_regulator reply 'reg-3'"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
     }
   }

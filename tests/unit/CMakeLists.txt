@@ -54,7 +54,8 @@ landsim_library_test(test_guidance landsim_guidance guidance/test_table2.cpp gui
 landsim_library_tool(guidance_figures landsim_guidance guidance/write_guidance_figures.cpp)
 # SPEC §9: the pilot models. pilot_identification_report prints the tables of docs/pilot.md.
 landsim_library_test(test_pilot landsim_pilot pilot/test_pure_delay.cpp pilot/test_compensatory_pilot.cpp
-                     pilot/test_task_pilots.cpp pilot/test_identification.cpp pilot/synthetic_record.cpp)
+                     pilot/test_task_pilots.cpp pilot/test_identification.cpp pilot/synthetic_record.cpp
+                     pilot/test_regulator_plan.cpp)
 landsim_library_tool(pilot_identification_report landsim_pilot pilot/pilot_identification_report.cpp
                      pilot/synthetic_record.cpp)
 # docs/campaigns.md "Statistics after AC 120-28D": the exceedance estimates on samples of a known normal.

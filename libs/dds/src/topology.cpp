@@ -12,7 +12,7 @@ namespace {
 namespace msg = landsim::msg;
 
 // When a role takes part in a run, or a row of the table holds.
-enum class When { always, ship, pilot, anthropocentric, hosts };
+enum class When { always, ship, pilot, anthropocentric, regulator, optimizer, hosts };
 
 bool holds(When w, const RunShape& s) {
   switch (w) {
@@ -20,6 +20,8 @@ bool holds(When w, const RunShape& s) {
     case When::ship: return s.ship;
     case When::pilot: return s.pilot;
     case When::anthropocentric: return s.anthropocentric;
+    case When::regulator: return s.regulator;
+    case When::optimizer: return s.anthropocentric || s.regulator;  // landsim-trajopt takes part
     case When::hosts: return s.hosts;
   }
   return false;
@@ -40,7 +42,7 @@ constexpr RoleEntry kRoles[] = {
     {Role::autopilot, "autopilot", When::always},
     {Role::pilot, "pilot", When::pilot},
     {Role::recorder, "recorder", When::always},
-    {Role::trajopt, "trajopt", When::anthropocentric},
+    {Role::trajopt, "trajopt", When::optimizer},
     {Role::host, "host", When::hosts},
 };
 
@@ -118,9 +120,11 @@ constexpr Row kTable[] = {
     {Role::pilot, W, kControlsBatch, When::always},
     {Role::pilot, W, kControls, When::always},  // the consumers' view
     {Role::pilot, W, kEvent, When::always},
+    {Role::pilot, W, kRequest, When::regulator},  // the §11 regulator's plan at a takeover (issue 17)
     {Role::pilot, R, kStates, When::always},
     {Role::pilot, R, kAirBatch, When::always},
     {Role::pilot, R, kShipBatch, When::ship},
+    {Role::pilot, R, kReply, When::regulator},
     {Role::pilot, R, kGrant, When::always},
 
     {Role::recorder, W, kSummary, When::always},
@@ -134,8 +138,8 @@ constexpr Row kTable[] = {
     {Role::recorder, R, kGrant, When::always},
     // … and for the recording of every topic (docs/recording.md):
     {Role::recorder, R, kConfig, When::always},
-    {Role::recorder, R, kRequest, When::anthropocentric},
-    {Role::recorder, R, kReply, When::anthropocentric},
+    {Role::recorder, R, kRequest, When::optimizer},
+    {Role::recorder, R, kReply, When::optimizer},
     {Role::recorder, R, kLog, When::hosts},
 
     {Role::trajopt, W, kReply, When::always},

@@ -69,16 +69,23 @@ def figures(run, out):
     _finish(fig, [side, top], os.path.join(out, "report_approach.png"))
     made.append(("report_approach.png", "Side view against the glideslope and top view against the localizer."))
 
-    fig, (dh, dz) = _figure(2, "deviations from the path")
+    fig, (dh, dz, gs, loc) = _figure(4, "deviations from the path")
     for v in run.vehicles.values():
         f = v.frames
         on_path = [-x * math.tan(slope / DEG) for x in f["Xg"]]
         dh.plot(f["t"], f["Yg"] - on_path, label=v.name)
         dz.plot(f["t"], f["Zg"], label=v.name)
+        if "glideslope_ddm" in f:  # a run folder from before the DDM columns has none
+            gs.plot(f["t"], f["glideslope_ddm"], label=v.name)
+            loc.plot(f["t"], f["localizer_ddm"], label=v.name)
     dh.set(xlabel="t, s", ylabel="height above the glideslope, m")
     dz.set(xlabel="t, s", ylabel="Z, m (right of the centreline)")
-    _finish(fig, [dh, dz], os.path.join(out, "report_deviations.png"))
-    made.append(("report_deviations.png", "Height above the glideslope's straight line and lateral offset, metres."))
+    gs.set(xlabel="t, s", ylabel="glideslope, DDM (above +)")
+    loc.set(xlabel="t, s", ylabel="localizer, DDM (right +)")
+    _finish(fig, [dh, dz, gs, loc], os.path.join(out, "report_deviations.png"))
+    made.append(("report_deviations.png", "Height above the glideslope's straight line and lateral offset, metres; the "
+                                          "deviations in DDM from the ILS as received (vehicle_N.csv's localizer_ddm, "
+                                          "glideslope_ddm: libs/nav, saturated beyond the linear zone; none on a deck)."))
 
     fig, (pitch, bank) = _figure(2, "attitude")
     for v in run.vehicles.values():

@@ -12,6 +12,7 @@ FRAME = {
     "step": "1", "t": "s", **STATE, **CONTROLS,
     "wind_x": "m/s", "wind_y": "m/s", "wind_z": "m/s", "density": "kg/m^3",
     "alpha": "rad", "beta": "rad", "airspeed": "m/s", "ny": "1", "gear_height": "m", "climb_rate": "m/s",
+    "localizer_ddm": "DDM", "glideslope_ddm": "DDM",  # the landing's ILS as received; NaN on a deck landing
 }
 # The recorder's topic files (one row a sample).
 TOPICS = {

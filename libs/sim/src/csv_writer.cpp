@@ -15,7 +15,7 @@ std::string CsvWriter::header() {
   std::string h = "step,t";
   for (auto n : kStateNames) h.append(",").append(n);
   for (auto n : kControlNames) h.append(",").append(n);
-  h += ",wind_x,wind_y,wind_z,density,alpha,beta,airspeed,ny,gear_height,climb_rate";
+  h += ",wind_x,wind_y,wind_z,density,alpha,beta,airspeed,ny,gear_height,climb_rate,localizer_ddm,glideslope_ddm";
   return h;
 }
 
@@ -26,7 +26,7 @@ void CsvWriter::write(const Sample& s) {
   for (int i = 0; i < kStateSize; ++i) row.number(s.x[i]);
   for (int i = 0; i < kControlSize; ++i) row.number(s.u[i]);
   for (double v : {s.air.wind.x(), s.air.wind.y(), s.air.wind.z(), s.air.density, s.alpha, s.beta, s.airspeed,
-                   s.normal_load_factor, s.gear_height, s.climb_rate})
+                   s.normal_load_factor, s.gear_height, s.climb_rate, s.localizer_ddm, s.glideslope_ddm})
     row.number(v);
   const std::string_view line = row.line();
   file_.put(line);

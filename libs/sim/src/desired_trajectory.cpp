@@ -27,6 +27,23 @@ PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v) {
   return f;
 }
 
+optim::CaptureProblem pilot_capture_problem(const Scenario& s, const Vehicle& v, const State& x0,
+                                            const nav::IlsGeometry& ils) {
+  optim::CaptureProblem p = optim::glideslope_capture(s.aircraft, s.config(v), x0, 30.0, 10,
+                                                      optim::CriterionWeights::seed_with_load_penalty(),
+                                                      s.atmosphere.density_model, ils);  // trimmed on the beam as received
+  p.model = s.model;
+  return p;
+}
+
+optim::GradientResult solve_pilot_capture(const optim::CaptureProblem& p, const CaptureProgress& progress) {
+  optim::GradientOptions o;
+  o.metric_update = optim::Metric::kQuasiNewton;
+  o.max_iterations = 300;
+  o.on_iteration = progress;
+  return optim::minimize_capture(p, p.constant(p.criterion.trim), o);
+}
+
 PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead, const CaptureProgress& progress) {
   if (!v.autoland) throw std::invalid_argument(v.name + ": the pilot's glideslope capture needs the vehicle's 'autoland'");
   const control::AutolandSettings& a = *v.autoland;
@@ -40,17 +57,9 @@ PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead
   level.environment.density = s.atmosphere.density_model;
   PilotCapture c;
   c.lead = lead;
-  const State x0 = airframe::trim(aircraft, configuration, level, s.model).x;
   // SPEC §11 with the identified criterion, the deviations measured from the autoland's own ILS.
-  c.problem = optim::glideslope_capture(aircraft, configuration, x0, 30.0, 10,
-                                        optim::CriterionWeights::seed_with_load_penalty(), s.atmosphere.density_model,
-                                        a.ils);  // trimmed on the beam as received
-  c.problem.model = s.model;
-  optim::GradientOptions o;
-  o.metric_update = optim::Metric::kQuasiNewton;
-  o.max_iterations = 300;
-  o.on_iteration = progress;
-  c.solution = optim::minimize_capture(c.problem, c.problem.grid.constant(c.problem.criterion.trim), o);
+  c.problem = pilot_capture_problem(s, v, airframe::trim(aircraft, configuration, level, s.model).x, a.ils);
+  c.solution = solve_pilot_capture(c.problem, progress);
   if (c.solution.status != optim::GradientStatus::kConverged)
     throw std::runtime_error(v.name + ": the pilot's glideslope capture (SPEC §11) did not converge in " +
                              std::to_string(c.solution.history.size() - 1) + " iterations");
@@ -95,6 +104,19 @@ DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const 
 
 DesiredTrajectorySolver desired_trajectory_solver(const Scenario& s) {
   return [&s](const Vehicle& v) { return desired_trajectory(s, v); };
+}
+
+pilot::RegulatorPlan pilot_regulator_plan(const Scenario& s, const Vehicle& v, const State& x, double t) {
+  if (!v.pilot) throw std::invalid_argument(v.name + ": the §11 regulator is the vehicle's pilot's, and it has none");
+  const optim::CaptureProblem p = pilot_capture_problem(s, v, x, v.pilot->ils);
+  const optim::GradientResult r = solve_pilot_capture(p);
+  pilot::RegulatorPlan plan{t, p.grid.tf, {}, r.status == optim::GradientStatus::kConverged};
+  for (int k = 0; k < p.grid.nodes(); ++k) plan.nodes.push_back(r.theta.segment<kControlSize>(kControlSize * k));
+  return plan;
+}
+
+RegulatorSolver regulator_solver(const Scenario& s) {
+  return [&s](const Vehicle& v, const State& x, double t) { return pilot_regulator_plan(s, v, x, t); };
 }
 
 }  // namespace landsim::sim

@@ -8,13 +8,13 @@ namespace {
 
 void write_sample(CheckpointOut& out, const std::string& name, const Sample& s) {
   const double d[] = {s.t, s.air.wind.x(), s.air.wind.y(), s.air.wind.z(), s.air.density, s.alpha, s.beta, s.airspeed,
-                      s.normal_load_factor, s.gear_height, s.climb_rate};
+                      s.normal_load_factor, s.gear_height, s.climb_rate, s.localizer_ddm, s.glideslope_ddm};
   out.integer(name + ".vehicle", s.vehicle);
   out.integer(name + ".step", s.step);
   out.integer(name + ".pilot_engaged", s.pilot_engaged);
   out.numbers(name + ".x", s.x.data(), kStateSize);
   out.numbers(name + ".u", s.u.data(), kControlSize);
-  out.numbers(name + ".derived", d, 11);
+  out.numbers(name + ".derived", d, 13);
 }
 
 Sample read_sample(CheckpointIn& in, const std::string& name) {
@@ -24,13 +24,14 @@ Sample read_sample(CheckpointIn& in, const std::string& name) {
   s.pilot_engaged = in.integer(name + ".pilot_engaged") != 0;
   in.numbers(name + ".x", s.x.data(), kStateSize);
   in.numbers(name + ".u", s.u.data(), kControlSize);
-  double d[11];
-  in.numbers(name + ".derived", d, 11);
+  double d[13];
+  in.numbers(name + ".derived", d, 13);
   s.t = d[0];
   s.air.wind = {d[1], d[2], d[3]};
   s.air.density = d[4];
   s.alpha = d[5], s.beta = d[6], s.airspeed = d[7], s.normal_load_factor = d[8], s.gear_height = d[9];
   s.climb_rate = d[10];
+  s.localizer_ddm = d[11], s.glideslope_ddm = d[12];
   return s;
 }
 

@@ -19,7 +19,8 @@ namespace landsim::sim {
 
 Sample make_sample(int vehicle, long step, double t, const State& x, const Controls& u, const atmosphere::AirData& air,
                    const Derived& d) {
-  return {vehicle, step, t, x, u, air, d.alpha, d.beta, d.airspeed, d.normal_load_factor, d.gear_height, d.climb_rate};
+  return {vehicle, step, t, x, u, air, d.alpha, d.beta, d.airspeed, d.normal_load_factor, d.gear_height, d.climb_rate,
+          d.localizer_ddm, d.glideslope_ddm};
 }
 
 std::string_view end_reason_name(EndReason r) {
@@ -63,11 +64,11 @@ struct VehicleRun {
   VehicleResult result;
 
   VehicleRun(const Scenario& scenario, const Vehicle& vehicle, const DesiredTrajectorySolver& desired,
-             const SampleSink& sink)
+             const RegulatorSolver& regulator, const SampleSink& sink)
       : s(scenario), v(vehicle),
         plant(s.aircraft, s.config(v), s.model, s.frame, s.atmosphere.density_model, s.stop_at_touchdown),
         arbiter(v), automatic(s, v, desired), recording(s, v, sink) {
-    if (v.pilot) pilot.emplace(s, v);
+    if (v.pilot) pilot.emplace(s, v, regulator);
     const auto point = trim_point(v);
     const InitialCondition start = initial_condition(s, v, point ? s.atmosphere.at(*point, 0.0) : atmosphere::AirData{});
     x = start.x;
@@ -94,7 +95,7 @@ struct VehicleRun {
       return r;
     };
     const airframe::Evaluation<double> at_k = evaluation(s, v, x, u, air);
-    recording.frame(sample(k, t, derived(s, x, at_k)), in.ship);
+    recording.frame(sample(k, t, derived(s, v, x, at_k)), in.ship);
     // An end before the integration keeps state k.
     const FrameOutcome out = fly_frame(s, v, plant, k, x, u, air, at_k);
     flown = u;
@@ -108,9 +109,10 @@ struct VehicleRun {
 
 }  // namespace
 
-RunResult run_in_process(const Scenario& s, const SampleSink& sink, const DesiredTrajectorySolver& desired) {
+RunResult run_in_process(const Scenario& s, const SampleSink& sink, const DesiredTrajectorySolver& desired,
+                         const RegulatorSolver& regulator) {
   std::vector<std::unique_ptr<VehicleRun>> runs;
-  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired, sink));
+  for (const auto& v : s.vehicles) runs.push_back(std::make_unique<VehicleRun>(s, v, desired, regulator, sink));
   for (long k = 0;; ++k) {
     bool all_done = true;
     for (auto& r : runs) {

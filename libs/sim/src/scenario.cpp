@@ -216,6 +216,7 @@ pilot::PilotSettings read_pilot(Fields f, const airframe::Aircraft& ac) {
   p.flare_law.height = f.has("flare_height") ? f.positive("flare_height", Dimension::kLength) : p.flare_law.height;
   p.flare_law.thrust = read_flare_thrust(f);
   p.approach_speed = f.has("airspeed") ? airspeed_in_envelope(f, "airspeed", ac) : p.approach_speed;
+  if (f.has("capture")) p.capture_regulator = f.choice("capture", {"compensatory", "regulator"}, "compensatory") == "regulator";
   f.finish();
   return p;
 }

@@ -19,7 +19,8 @@ History fly(const Scenario& s, const Vehicle& v) {
   one.vehicles = {v};
   one.output_every = 1;
   History h;
-  h.result = run_in_process(one, [&](const Sample& x) { h.samples.push_back(x); }, desired_trajectory_solver(one))
+  h.result = run_in_process(one, [&](const Sample& x) { h.samples.push_back(x); }, desired_trajectory_solver(one),
+                            regulator_solver(one))
                  .vehicles.front();
   return h;
 }
@@ -32,6 +33,7 @@ std::vector<TakeoverPoint> standard_takeover_points(double pilot_flare_height) {
   capture.mode = control::AutolandMode::kGlideslopeTrack;
   flare.mode = control::AutolandMode::kFlare;
   return {{"glideslope capture", capture},
+          {"glideslope capture, §11 regulator", capture, true},
           {"glideslope 150 m", at_height(150)},
           {"glideslope 60 m", at_height(60)},
           {"pilot's flare height", at_height(pilot_flare_height)},
@@ -53,6 +55,7 @@ std::vector<TakeoverOutcome> takeover_study(const Scenario& s, const std::vector
     for (const TakeoverPoint& p : points) {
       Vehicle taken = v;
       taken.takeover = p.when;
+      taken.pilot->capture_regulator = p.regulator;
       const History h = fly(s, taken);
       TakeoverOutcome o;
       o.variant = v.name;

@@ -1,8 +1,10 @@
 #include "landsim/sim/vehicle_step.hpp"
 
+#include <limits>
 #include <sstream>
 
 #include "landsim/core/units.hpp"
+#include "landsim/nav/ils.hpp"
 #include "landsim/sim/deck_landing.hpp"
 
 #include "landsim/airframe/touchdown.hpp"
@@ -33,11 +35,19 @@ airframe::TrimResult glideslope_trim(const Scenario& s, const Vehicle& v, double
 }
 
 Derived derive(const Scenario& s, const Vehicle& v, const State& x, const Controls& u, const atmosphere::AirData& air) {
-  return derived(s, x, evaluation(s, v, x, u, air));
+  return derived(s, v, x, evaluation(s, v, x, u, air));
 }
 
-Derived derived(const Scenario& s, const State& x, const airframe::Evaluation<double>& e) {
-  return {e.alpha, e.beta, e.airspeed, e.normal_load_factor, airframe::main_gear_height(x, s.aircraft), e.xdot[kYg]};
+Derived derived(const Scenario& s, const Vehicle& v, const State& x, const airframe::Evaluation<double>& e) {
+  Derived d{e.alpha, e.beta, e.airspeed, e.normal_load_factor, airframe::main_gear_height(x, s.aircraft), e.xdot[kYg]};
+  if (v.lands_on_deck()) {
+    d.localizer_ddm = d.glideslope_ddm = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    const nav::IlsDeviation ils = nav::ils_deviation(x.segment<3>(kXg), s.ils);
+    d.localizer_ddm = ils.localizer_ddm;
+    d.glideslope_ddm = ils.glideslope_ddm;
+  }
+  return d;
 }
 
 std::optional<std::string> divergence(const Scenario& s, const Vehicle& v, double t, long step, const State& x,

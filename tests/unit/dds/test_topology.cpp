@@ -92,12 +92,20 @@ TEST(Topology, AWriterWaitsForOneReaderPerOtherRoleAndAReaderForOneWriterPerOthe
   EXPECT_EQ(ship_landing.peers(Role::autopilot, R, "landsim/optimization_reply"), Roles{Role::trajopt});
   EXPECT_EQ(ship_landing.peers(Role::trajopt, W, "landsim/optimization_reply"), (Roles{Role::autopilot, Role::recorder}));
   EXPECT_TRUE(world.roles_on("landsim/optimization_request", W).empty());
+  // Issue 17: a pilot flying the §11 regulator after a takeover asks trajopt too; trajopt takes part for him alone.
+  const Topology regulator({.pilot = true, .regulator = true});
+  EXPECT_NE(std::find(regulator.roles().begin(), regulator.roles().end(), Role::trajopt), regulator.roles().end());
+  EXPECT_EQ(regulator.peers(Role::trajopt, R, "landsim/optimization_request"), Roles{Role::pilot});
+  EXPECT_EQ(regulator.peers(Role::pilot, W, "landsim/optimization_request"), (Roles{Role::recorder, Role::trajopt}));
+  EXPECT_EQ(regulator.peers(Role::trajopt, W, "landsim/optimization_reply"), (Roles{Role::pilot, Role::recorder}));
+  const auto autopilot_writes = regulator.topics(Role::autopilot, W);  // the autopilot asks nothing of it
+  EXPECT_EQ(std::count(autopilot_writes.begin(), autopilot_writes.end(), "landsim/optimization_request"), 0);
 }
 
 // docs/topic-contract.md renders the table: every role's row names the topics it writes and reads in some run.
 TEST(Topology, TheDocsTableIsTheTableInCode) {
   std::ifstream in(std::string(LANDSIM_SOURCE_DIR) + "/docs/topic-contract.md");
-  const Topology every_run({.ship = true, .pilot = true, .anthropocentric = true, .hosts = true});
+  const Topology every_run({.ship = true, .pilot = true, .anthropocentric = true, .regulator = true, .hosts = true});
   const auto topics_in = [](const std::string& cell) {
     std::set<std::string> out;
     const std::regex name("`([a-z_]+)`");

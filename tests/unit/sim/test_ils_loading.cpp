@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "landsim/core/units.hpp"
+#include "landsim/nav/ils.hpp"
 #include "landsim/sim/input_error.hpp"
 #include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
@@ -125,6 +126,32 @@ TEST(ScenarioIls, ALocalizerOffsetMovesTheTouchdownSidewaysByRangeTimesOffset) {
   std::printf("touchdown Z: %.2f m unbiased, %.2f m with a 0.15 deg course (range x offset: %.2f m)\n", plain.x[kZg],
               biased.x[kZg], expected);
   EXPECT_NEAR(biased.x[kZg] - plain.x[kZg], expected, 0.15 * expected);
+}
+
+// Issue 16: every frame records its deviations in DDM from the ILS as received — libs/nav's at the recorded centre of
+// mass, through a biased beam too — and a deck landing none (NaN: its ILS moves with the deck).
+TEST(ScenarioIls, EveryFrameRecordsTheReceivedDeviationsInDdm) {
+  const sim::Scenario s = load(scenario_with("autoland.yaml", "ils: {localizer_offset: 0.1 deg, glideslope_offset: 0.1 deg}\n"));
+  std::size_t frames = 0, saturated = 0;
+  sim::run_in_process(s, [&](const sim::Sample& x) {
+    const nav::IlsDeviation d = nav::ils_deviation(x.x.segment<3>(kXg), s.ils);
+    ASSERT_EQ(x.localizer_ddm, d.localizer_ddm) << x.t;
+    ASSERT_EQ(x.glideslope_ddm, d.glideslope_ddm) << x.t;
+    saturated += std::abs(x.localizer_ddm) == s.ils.localizer_ddm_at_zone;
+    ++frames;
+  });
+  EXPECT_GT(frames, 1000u);
+  EXPECT_GT(saturated, 0u);  // the vectoring starts outside the localizer's linear zone
+  const sim::Scenario deck = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/ship_landing.yaml");
+  sim::Scenario one = deck;
+  one.end_time = 1.0;
+  bool checked = false;
+  sim::run_in_process(one, [&](const sim::Sample& x) {
+    if (!one.vehicle(x.vehicle).lands_on_deck()) return;
+    EXPECT_TRUE(std::isnan(x.localizer_ddm) && std::isnan(x.glideslope_ddm));
+    checked = true;
+  }, sim::DesiredTrajectorySolver{[](const sim::Vehicle&) { return control::DesiredTrajectory{}; }});
+  EXPECT_TRUE(checked);
 }
 
 // A glide path steeper as received flies above the true one: the monitor, measuring from the true path, sees it

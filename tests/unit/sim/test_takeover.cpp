@@ -55,6 +55,18 @@ TEST(Takeover, TheAnthropocentricAutolandLeavesTheSmallerTransientsAndLandsAfter
     EXPECT_EQ(a.end, sim::EndReason::kTouchdown) << p;
     EXPECT_TRUE(a.touchdown.within_tolerances()) << p;
   }
+  // Issue 17: taking over at the capture, the compensatory pilot flies the anthropocentric aircraft into the ground;
+  // flying his §11 regulator from that state he lands within the tolerances, within 2 m of the automatic landing's
+  // height over the next 10 s — the autoland was flying his own path (docs/pilot-landing.md).
+  const auto& compensatory = by["anthropocentric"]["glideslope capture"];
+  const auto& regulator = by["anthropocentric"]["glideslope capture, §11 regulator"];
+  ASSERT_TRUE(regulator.took_over);
+  EXPECT_EQ(regulator.time, compensatory.time);
+  EXPECT_FALSE(compensatory.end == sim::EndReason::kTouchdown && compensatory.touchdown.within_tolerances());
+  ASSERT_EQ(regulator.end, sim::EndReason::kTouchdown);
+  EXPECT_TRUE(regulator.touchdown.within_tolerances());
+  EXPECT_LT(regulator.max_height_difference, 2.0);
+  EXPECT_LT(regulator.max_height_difference, 0.1 * compensatory.max_height_difference);
   // In the flare — where the two autolands differ — the pilot's elevator departs less from the anthropocentric one.
   for (const char* p : {"pilot's flare height", "autoland's flare start", "flare 10 m", "flare 5 m"})
     EXPECT_LT(by["anthropocentric"][p].max_elevator_difference, by["conventional"][p].max_elevator_difference) << p;

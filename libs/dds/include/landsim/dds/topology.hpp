@@ -25,6 +25,7 @@ struct RunShape {
   bool ship = false;             // the scenario has a ship: landsim-ship, ship_state
   bool pilot = false;            // some vehicle has a pilot: landsim-pilot
   bool anthropocentric = false;  // some vehicle flies the pilot's desired trajectory: landsim-trajopt, its requests
+  bool regulator = false;        // some pilot flies the §11 regulator after a takeover (issue 17): trajopt, his requests
   bool hosts = false;            // spread over hosts (a deployment with services elsewhere): their `landsim host`s, logs
 };
 

@@ -27,6 +27,10 @@ struct PilotSettings {
   double approach_speed = 72;  // m/s
   double k_sideslip = 2.0;     // turn coordination, as the autoland's
   nav::IlsGeometry ils;
+  // Issue 17: taking over above regulator_floor (m, centre of mass above the runway) he flies the §11 optimal
+  // capture re-solved from that moment (sim::pilot_regulator_plan) for its tf, then these models.
+  bool capture_regulator = false;
+  double regulator_floor = 300.0;
 };
 
 // The trim elevator along the glideslope, δB_trim(θ = −3°)(h) of [A] §3 (it changes with the density): pairs

@@ -10,6 +10,7 @@
 #include "landsim/control/desired_trajectory.hpp"
 #include "landsim/optim/gradient_method.hpp"
 #include "landsim/sim/automatic_controls.hpp"
+#include "landsim/sim/pilot_regulator.hpp"
 #include "landsim/sim/scenario.hpp"
 
 namespace landsim::sim {
@@ -38,6 +39,15 @@ struct PilotCapture {
   int solves = 1;                 // §11 solutions computed to find the lead
 };
 
+// SPEC §11 as the modelled pilot solves it: from x0 with the criterion the §12 inverse problem identifies (the
+// seed's weights with k3 → |k3|, CriterionWeights::seed_with_load_penalty, docs/optimization.md), tf = 30 s, N = 10,
+// the deviations from `ils`, the scenario's density law and model options. Throws what optim::glideslope_capture
+// throws (no trim on the glide path at x0's speed and height).
+optim::CaptureProblem pilot_capture_problem(const Scenario& s, const Vehicle& v, const State& x0,
+                                            const nav::IlsGeometry& ils);
+// Its solution by the quasi-Newton gradient method from the balance controls (300 iterations at most).
+optim::GradientResult solve_pilot_capture(const optim::CaptureProblem& p, const CaptureProgress& progress = {});
+
 // SPEC §13: the §11 capture from the autoland's nominal capture state — level trim at its altitude and airspeed, on
 // the localizer and the course, in still air, `lead` before the glideslope comes down to that altitude — with the
 // criterion the §12 inverse problem identifies from the synthetic pilot: the seed's weights with k3 → |k3|
@@ -62,5 +72,12 @@ DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const 
 
 // desired_trajectory for the scenario's vehicles, as the in-process runner's solver (automatic_controls.hpp).
 DesiredTrajectorySolver desired_trajectory_solver(const Scenario& s);
+
+// Issue 17: the §11 regulator of the vehicle's pilot taking over at the run's time t in state x — pilot_capture_problem
+// from x with the pilot's ILS, solved by solve_pilot_capture, flown whatever the method's status (his best plan).
+// Throws std::invalid_argument without a pilot, and what pilot_capture_problem throws.
+pilot::RegulatorPlan pilot_regulator_plan(const Scenario& s, const Vehicle& v, const State& x, double t);
+// The library's, for a scenario that outlives it.
+RegulatorSolver regulator_solver(const Scenario& s);
 
 }  // namespace landsim::sim

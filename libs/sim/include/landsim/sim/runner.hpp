@@ -8,6 +8,7 @@
 
 #include "landsim/atmosphere/wind_field.hpp"
 #include "landsim/sim/automatic_controls.hpp"
+#include "landsim/sim/pilot_regulator.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/vehicle_step.hpp"
 
@@ -23,6 +24,7 @@ struct Sample {
   atmosphere::AirData air;
   double alpha = 0, beta = 0, airspeed = 0, normal_load_factor = 0, gear_height = 0;
   double climb_rate = 0;  // Ẏg, m/s
+  double localizer_ddm = 0, glideslope_ddm = 0;  // Derived's: NaN on a deck landing
   bool pilot_engaged = false;  // u is the pilot's (SPEC §13); not written to the CSV (the recorder has the source)
 };
 
@@ -62,6 +64,7 @@ using SampleSink = std::function<void(const Sample&)>;
 
 // Runs every vehicle to its end; every output_every-th frame and each vehicle's final one go to the sink. An
 // anthropocentric vehicle's desired trajectory comes from `desired` (sim::solve_desired_trajectory).
-RunResult run_in_process(const Scenario& scenario, const SampleSink& sink, const DesiredTrajectorySolver& desired = {});
+RunResult run_in_process(const Scenario& scenario, const SampleSink& sink, const DesiredTrajectorySolver& desired = {},
+                         const RegulatorSolver& regulator = {});
 
 }  // namespace landsim::sim

@@ -14,6 +14,7 @@ namespace landsim::sim {
 struct TakeoverPoint {
   std::string name;  // e.g. "glideslope capture", "150 m", "mid-flare 8 m"
   Takeover when;
+  bool regulator = false;  // the pilot flies the §11 regulator from a takeover above his floor (capture: regulator)
 };
 
 struct TakeoverOutcome {
@@ -26,8 +27,9 @@ struct TakeoverOutcome {
   TouchdownReport touchdown;             // when end is kTouchdown
 };
 
-// The points of the study: the glideslope capture, on the glideslope at 150 and 60 m, at each variant's flare start
-// (the autoland's), at the pilot's own flare height, and in the flare at 10 and 5 m.
+// The points of the study: the glideslope capture (with the compensatory pilot, and with the §11 regulator: issue 17),
+// on the glideslope at 150 and 60 m, at each variant's flare start (the autoland's), at the pilot's own flare height,
+// and in the flare at 10 and 5 m.
 std::vector<TakeoverPoint> standard_takeover_points(double pilot_flare_height);
 
 // Every vehicle with a pilot and an autoland is a variant; window in s.

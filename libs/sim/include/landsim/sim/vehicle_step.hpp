@@ -22,10 +22,13 @@ airframe::TrimResult glideslope_trim(const Scenario& s, const Vehicle& v, double
 // The derived quantities published with a state (DESIGN data flow step 1) and recorded.
 struct Derived {
   double alpha = 0, beta = 0, airspeed = 0, normal_load_factor = 0, gear_height = 0, climb_rate = 0;
+  // The deviations in DDM from the landing's ILS as received at the centre of mass (nav::ils_deviation, SPEC §3;
+  // issue 16: the report's), positive right and above; NaN on a deck landing (its ILS moves with the deck).
+  double localizer_ddm = 0, glideslope_ddm = 0;
 };
 Derived derive(const Scenario& s, const Vehicle& v, const State& x, const Controls& u, const atmosphere::AirData& air);
 // The same from the airframe's evaluation e at state x, made once for the record and the validity check.
-Derived derived(const Scenario& s, const State& x, const airframe::Evaluation<double>& e);
+Derived derived(const Scenario& s, const Vehicle& v, const State& x, const airframe::Evaluation<double>& e);
 
 // Whether the state may go on (validity range, finite): the message names vehicle, time and what is wrong.
 std::optional<std::string> divergence(const Scenario& s, const Vehicle& v, double t, long step, const State& x,
