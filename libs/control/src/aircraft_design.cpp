@@ -67,6 +67,9 @@ AutopilotDesign design_autopilot(const airframe::Linearization& lin, const State
   d.loops.push_back(judge("ny, astatic PI (5), (52)", ny_loop(p.xi, p.t, d.ny_gains), horizon));
   d.loops.push_back(judge("Vy (62), (63)", vy_loop_astatic(p.xi, p.t, d.ny_gains, d.k_vy), 2 * horizon));
   d.loops.push_back(judge("H (64), (65)", height_loop_astatic(p.xi, p.t, d.ny_gains, d.k_vy, d.k_h), 4 * horizon));
+  d.k_h_integral = d.k_h / (4.0 * d.loops.back().settling_time);
+  d.loops.push_back(judge("H (64), (65) with the integral",
+                          height_loop_with_integral(p.xi, p.t, d.ny_gains, d.k_vy, d.k_h, d.k_h_integral), 40 * horizon));
   d.loops.push_back(judge("roll, static (3), (10)", static_roll_loop(d.roll, d.roll_static), horizon));
   d.loops.push_back(
       judge("roll, integral (14), (26)", integral_roll_loop(d.roll, d.roll_static, d.roll_integral), horizon));

@@ -18,6 +18,11 @@ const char* to_string(AutolandMode m) {
 }
 
 namespace {
+// The design as this autoland flies it: without the height integral unless asked.
+AutopilotDesign as_flown(AutopilotDesign d, const AutolandSettings& s) {
+  if (!s.height_integral) d.k_h_integral = 0;
+  return d;
+}
 HoldTargets speed_and_yaw_damper(double speed) {
   HoldTargets t;
   t.airspeed = speed;
@@ -36,7 +41,7 @@ Autoland::Autoland(const AutopilotDesign& design, const AutolandSettings& settin
                    double ny_trim, double frame)
     : s_(settings),
       holds_(speed_and_yaw_damper(settings.approach_speed), {}, {}, trim, frame),
-      pitch_(design, trim[kElevator], ny_trim, frame),
+      pitch_(as_flown(design, settings), trim[kElevator], ny_trim, frame),
       roll_(design.roll, trim[kAileron], frame),
       lateral_(lateral_params(settings), settings.ils),
       vertical_(design.k_h, settings.ils, settings.flare, settings.capture),

@@ -79,4 +79,9 @@ TransferFunction height_loop_astatic(double xi, double t, const NyGains& g, doub
   return stability::close_through_integrator(vy_loop_astatic(xi, t, g, k_vy), k_h);
 }
 
+TransferFunction height_loop_with_integral(double xi, double t, const NyGains& g, double k_vy, double k_h, double k_hi) {
+  const TransferFunction vy = vy_loop_astatic(xi, t, g, k_vy);  // H = ∫Vy, Vy_cmd = (k_H + k_HI/p)(H_cmd − H)
+  return stability::unity_feedback({stability::Polynomial{k_hi, k_h} * vy.num, stability::Polynomial{0.0, 0.0, 1.0} * vy.den});
+}
+
 }  // namespace landsim::control

@@ -184,6 +184,7 @@ control::AutolandSettings read_autoland(Fields a, const airframe::Aircraft& ac) 
   s.approach_speed = airspeed_in_envelope(a, "airspeed", ac);
   if (a.has("flare_height")) s.flare.height = a.positive("flare_height", Dimension::kLength);
   s.flare.thrust = read_flare_thrust(a);
+  s.height_integral = a.flag_or("height_integral", false);  // issue 17, docs/autopilot-design.md
   a.finish();
   return s;
 }

@@ -21,7 +21,10 @@ struct Flight {
   std::vector<double> t, h, elevator, ny;
 };
 
-Flight height_step(double from, double to, double seconds, bool autothrottle_on = true) {
+// ny_reference_error: the autopilot's ny reference off the trim's by that much (a load-factor sensor bias, a wrong
+// trim); height_integral: false flies the design without its height integral (issue 17).
+Flight height_step(double from, double to, double seconds, bool autothrottle_on = true, double ny_reference_error = 0,
+                   bool height_integral = true) {
   airframe::TrimRequest req;
   req.airspeed = 80;
   req.height = from;
@@ -31,7 +34,9 @@ Flight height_step(double from, double to, double seconds, bool autothrottle_on 
   control::HoldTargets speed_only;
   speed_only.airspeed = 80;
   control::Holds autothrottle(speed_only, {}, {}, trim.u, frame);
-  control::LongitudinalAutopilot ap(flight.design, trim.u[kElevator], flight.ny_trim, frame);
+  control::AutopilotDesign design = flight.design;
+  if (!height_integral) design.k_h_integral = 0;
+  control::LongitudinalAutopilot ap(design, trim.u[kElevator], flight.ny_trim + ny_reference_error, frame);
   State x = trim.x;
   Controls u = trim.u;
   Flight f;
@@ -78,6 +83,20 @@ TEST(TrajectoryAutopilot, WithTheThrottleFrozenAHeightStepOvershootsAsTheLinearD
   const double overshoot = (*std::max_element(f.h.begin(), f.h.end()) - 310) / 10;
   std::printf("height step 300 -> 310 m, throttle frozen: overshoot %.1f %% (linear design 5.2 %%)\n", 100 * overshoot);
   EXPECT_NEAR(overshoot, 0.052, 0.01);
+}
+
+// Issue 17: a reference error of 0.02 in ny (the load-factor sensor's bias, say) is a constant disturbance inside
+// the Vy loop: without the height integral the H hold settles Δny / (k_Vy k_H) ≈ 3 m off its height, with it on the
+// height (its time constant four settling times: about 70 s).
+TEST(TrajectoryAutopilot, TheHeightIntegralTakesOutALoadFactorReferenceError) {
+  const Flight without = height_step(300, 300, 400, true, 0.02, false), with = height_step(300, 300, 400, true, 0.02);
+  std::printf("holding 300 m with a ny reference 0.02 off: %.2f m without the height integral, %.3f m with it\n",
+              without.h.back() - 300, with.h.back() - 300);
+  EXPECT_GT(std::abs(without.h.back() - 300), 2.0);
+  EXPECT_LT(std::abs(with.h.back() - 300), 0.1);
+  const double worst = std::max(*std::max_element(with.h.begin(), with.h.end()) - 300,
+                                300 - *std::min_element(with.h.begin(), with.h.end()));
+  EXPECT_LT(worst, std::abs(without.h.back() - 300) + 0.5);  // no worse on the way than the offset it takes out
 }
 
 TEST(TrajectoryAutopilot, NeedsExactlyOneCommand) {

@@ -154,6 +154,25 @@ TEST(ScenarioIls, EveryFrameRecordsTheReceivedDeviationsInDdm) {
   EXPECT_TRUE(checked);
 }
 
+// Issue 17: the autoland's height integral is the scenario's choice (off unless asked), and a pilot's §11 regulator.
+TEST(ScenarioAutoland, TheHeightIntegralAndThePilotsRegulatorAreChosenInTheScenario) {
+  const sim::Scenario plain = load(scenario_with("takeover.yaml", ""));
+  EXPECT_FALSE(plain.vehicles.at(0).autoland->height_integral);
+  EXPECT_FALSE(plain.vehicles.at(0).pilot->capture_regulator);
+  std::string text = scenario_with("takeover.yaml", "");
+  text = edited(text, "desired_trajectory: anthropocentric}", "desired_trajectory: anthropocentric, height_integral: true}");
+  text = edited(text, "  airspeed: 140 kt\ntakeover", "  airspeed: 140 kt\n  capture: regulator\ntakeover");
+  const sim::Scenario chosen = load(text);
+  EXPECT_TRUE(chosen.vehicles.at(0).autoland->height_integral);
+  EXPECT_TRUE(chosen.vehicles.at(0).pilot->capture_regulator);
+  try {
+    load(edited(text, "capture: regulator", "capture: optimal"));
+    FAIL() << "accepted capture: optimal";
+  } catch (const sim::InputError& e) {
+    EXPECT_EQ(e.field(), "pilot.capture") << e.what();  // a one-vehicle scenario's top-level pilot
+  }
+}
+
 // A glide path steeper as received flies above the true one: the monitor, measuring from the true path, sees it
 // (≈ range × bias at 300 m), and the aircraft reaches the flare height nearer the antenna.
 TEST(ScenarioIls, AGlidePathBiasShowsAgainstTheTruePathAndMovesTheTouchdown) {

@@ -42,6 +42,10 @@ struct AutopilotDesign {
   double k_delta_ny = 0, k_integral_ny = 0;  // the regulator's own gains, rad per unit ny (and per unit ny·s)
   double xi_opt = 0;        // [L] Table 1 / (61)
   double k_vy = 0, k_h = 0; // [L] (63), (65)
+  // Issue 17: Vy_cmd += k_HI ∫(H_cmd − H) dt near the commanded height (LongitudinalLimits::height_integral_band), so
+  // that a load-factor reference error (a ny sensor bias, a wrong trim) leaves no height offset; its time constant
+  // k_H/k_HI is four settling times of the H loop (64), (65) — the loop "H (64), (65) with the integral" judges it.
+  double k_h_integral = 0;
   RollRatePlant roll;
   StaticRollGains roll_static;
   IntegralRollGains roll_integral;

@@ -31,6 +31,9 @@ struct AutolandSettings {
   std::optional<CapturePath> capture;  // the pilot's glideslope capture; none: from the beam (conventional)
   nav::IlsGeometry ils;
   bool on_localizer = false;     // started on the course: localizer capture from the first step (the deck landing)
+  // Issue 17: the altitude hold with the design's height integral (no offset for a load-factor reference error);
+  // off by default: docs/autopilot-design.md "The height integral" (the demo's takeover landings flip with it).
+  bool height_integral = false;
 };
 
 // What the autoland measures at step k (the caller computes it from the state, the air data and the previous

@@ -52,5 +52,9 @@ double astatic_height_gain(double xi_opt, double t, double weight = 0.9);
 // [L] (62), (64): the full Vy and H loops with the astatic ny loop inside.
 stability::TransferFunction vy_loop_astatic(double xi, double t, const NyGains& g, double k_vy);
 stability::TransferFunction height_loop_astatic(double xi, double t, const NyGains& g, double k_vy, double k_h);
+// Issue 17: the H loop with an integral of the height error, Vy_cmd = (k_H + k_HI/p)(H_cmd − H): type 2 (no height
+// offset for a constant reference error inside the Vy loop), judged by the stability toolkit like the others.
+stability::TransferFunction height_loop_with_integral(double xi, double t, const NyGains& g, double k_vy, double k_h,
+                                                      double k_hi);
 
 }  // namespace landsim::control
