@@ -100,7 +100,7 @@ CaptureRequest check_glideslope_capture(NamedParameters& p) {
   r.bounds.free_terminal_time = p.integer("free_tf", 0, 0, 1) == 1;
   r.bounds.tf_min = p.optional("tf_min", 1.0, "s", {0, 600, true});
   r.bounds.tf_max = p.optional("tf_max", 600.0, "s", {0, 600});
-  if (!(r.bounds.tf_min <= r.tf && r.tf <= r.bounds.tf_max))
+  if (r.bounds.free_terminal_time && !(r.bounds.tf_min <= r.tf && r.tf <= r.bounds.tf_max))
     throw RequestError("parameters 'tf_min', 'tf', 'tf_max': need tf_min ≤ tf ≤ tf_max (tf is the free tf's start)");
   p.reject_unknown();
   return r;

@@ -478,6 +478,8 @@ Scenario read_scenario(Fields root) {
     if (f.has("pilot")) v.pilot = read_pilot(f.child("pilot"), s.aircraft);
     if (v.pilot && v.ship_approach && !v.autoland)
       throw f.error("pilot", "the ship approach has no manual phase of its own: give an 'autoland' for the pilot to take over from");
+    if (v.pilot && v.pilot->capture_regulator && v.lands_on_deck())  // issue 17: the §11 capture is the runway ILS's
+      throw f.child("pilot").error("capture", "the §11 regulator captures a runway's glideslope: not a deck landing");
     if (f.has("takeover")) {
       if (!v.pilot) throw f.error("takeover", "needs a 'pilot' to take over");
       if (!v.autoland && !v.autopilot) throw f.error("takeover", "nothing to take over from: the pilot flies from the start");

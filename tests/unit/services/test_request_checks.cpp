@@ -123,6 +123,8 @@ TEST(RequestChecks, GlideslopeCaptureTakesBoundsAndAFreeTerminalTime) {
   EXPECT_TRUE(std::isinf(r.bounds.upper[kThrottle]));
   EXPECT_TRUE(r.bounds.free_terminal_time);
   EXPECT_EQ(r.bounds.tf_max, 45.0);
+  NamedParameters short_fixed = named("glideslope_capture", {{"tf", 0.5}});  // tf_min bounds a free tf only
+  EXPECT_EQ(check_glideslope_capture(short_fixed).tf, 0.5);
   const std::vector<std::pair<Parameters, std::string>> bad{
       {{{"dB_min", 0.1}, {"dB_max", -0.1}}, "'dB_min', 'dB_max'"},
       {{{"free_tf", 1}, {"tf_max", 20}}, "tf_min ≤ tf ≤ tf_max"},  // tf's 30 s start above its bound

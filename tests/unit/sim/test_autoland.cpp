@@ -5,7 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <string>
+#include <utility>
 
+#include "landsim/control/localizer_turn.hpp"
 #include "landsim/core/units.hpp"
 #include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
@@ -77,4 +81,52 @@ TEST(Autoland, FlareThrustLaws) {
     EXPECT_GT(t.x[kXg] + 300, 61.0) << names[i];
   }
   EXPECT_LT(x_touchdown[2], x_touchdown[1]);  // idle (R3) lands shorter than the held thrust (R2)
+}
+
+// Issue 17: the localizer capture of the full autoland (landing flaps 30, 140 kt, the run's plant and air) over the
+// grid — 15 km at 450 m and 10 km at 300 m, 30°…115°, calm air, moderate turbulence, ±10 m/s across the course —
+// each vectored 20 s before its turn point. The overshoot: the largest DDM beyond the course after crossing it, down
+// to 3 km before the aim point (the frames' localizer_ddm). Asserted: what holds today (docs/autopilot-design.md
+// "The capture grid of the full autoland"); every figure printed.
+TEST(Autoland, TheLocalizerCaptureGrid) {
+  const double v = 140 * units::kKnot, deg = units::kDeg;
+  double worst_15km = 0, worst = 0;
+  int over = 0;
+  for (const auto& [distance, height] : {std::pair{15000.0, 450.0}, std::pair{10000.0, 300.0}})
+    for (const char* air : {"calm", "moderate turbulence", "10 m/s across", "-10 m/s across"})
+      for (double a : {30.0, 45.0, 60.0, 90.0, 115.0}) {
+        const std::string which(air);
+        std::string atmosphere = "atmosphere:\n  density: seed_law\n";
+        if (which == "moderate turbulence") atmosphere += "  turbulence: {intensity: moderate, seed: 11, modes: 256}\n";
+        // runway heading 90°: +Z (right of the approach) is south, a wind from 0° blows towards it
+        if (which == "10 m/s across") atmosphere += "  wind: {speed: 10 m/s, direction: 0 deg, convention: meteorological}\n";
+        if (which == "-10 m/s across") atmosphere += "  wind: {speed: 10 m/s, direction: 180 deg, convention: meteorological}\n";
+        const double z0 = -(landsim::control::turn_start_offset(v, -a * deg).total() + 20 * v * std::sin(a * deg));
+        const std::string text =
+            "description: localizer capture grid\naircraft: " + std::string(LANDSIM_SOURCE_DIR) +
+            "/deploy/aircraft/b747-100.yaml\nconfiguration: landing_flaps30\nframe: 0.01 s\nrunway_heading: 90 deg\n" +
+            atmosphere + "initial:\n  trim: {airspeed: 140 kt, height: " + std::to_string(height) +
+            " m, x: " + std::to_string(-distance) + " m, z: " + std::to_string(z0) + " m, heading: " + std::to_string(-a) +
+            " deg}\nautoland: {vectoring_heading: " + std::to_string(-a) + " deg, altitude: " + std::to_string(height) +
+            " m, airspeed: 140 kt, flare_height: 15 m}\nend: {time: 400 s, touchdown: true}\n";
+        const std::string path = ::testing::TempDir() + "/capture_grid.yaml";
+        std::ofstream(path) << text;
+        double overshoot = 0;
+        bool crossed = false;
+        sim::run_in_process(sim::load_scenario(path), [&](const sim::Sample& x) {
+          if (x.x[kXg] > -3000) return;
+          crossed = crossed || x.x[kZg] > 0;
+          if (crossed) overshoot = std::max(overshoot, x.localizer_ddm);
+        });
+        std::printf("%2.0f km  %-20s %5.0f°  overshoot %.3f DDM%s\n", distance / 1000, air, a, overshoot,
+                    overshoot > 0.1 ? "  > 0.1" : "");
+        worst = std::max(worst, overshoot);
+        over += overshoot > 0.1;
+        if (distance == 15000.0) {
+          worst_15km = std::max(worst_15km, overshoot);
+          if (which != "moderate turbulence") EXPECT_LE(overshoot, 0.1) << air << " " << a;  // SPEC §7
+        }
+      }
+  std::printf("worst %.3f DDM (15 km: %.3f); %d of 40 captures beyond 0.1 DDM\n", worst, worst_15km, over);
+  EXPECT_LT(worst, 0.15);  // the 10 km captures and the turbulence: within 0.13 today
 }

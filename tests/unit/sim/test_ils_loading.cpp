@@ -171,6 +171,15 @@ TEST(ScenarioAutoland, TheHeightIntegralAndThePilotsRegulatorAreChosenInTheScena
   } catch (const sim::InputError& e) {
     EXPECT_EQ(e.field(), "pilot.capture") << e.what();  // a one-vehicle scenario's top-level pilot
   }
+  // Not on a deck: the §11 capture is a runway glideslope's.
+  const std::string deck = edited(scenario_with("ship_landing.yaml", ""), "      airspeed: 140 kt\n  - name: anthropocentric, takeover",
+                                  "      airspeed: 140 kt\n      capture: regulator\n  - name: anthropocentric, takeover");
+  try {
+    load(deck);
+    FAIL() << "accepted capture: regulator on a deck landing";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a deck landing"), std::string::npos) << e.what();
+  }
 }
 
 // A glide path steeper as received flies above the true one: the monitor, measuring from the true path, sees it
