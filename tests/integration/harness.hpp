@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -160,8 +161,8 @@ inline Process start(const std::vector<std::string>& argv, const std::string& ou
   return p;
 }
 
-// The first process whose command line contains all the needles (−1: none).
-inline pid_t find_process(const std::vector<std::string>& needles) {
+// The first process whose command line contains all the needles and that `also` accepts (−1: none).
+inline pid_t find_process(const std::vector<std::string>& needles, const std::function<bool(pid_t)>& also = {}) {
   for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
     const std::string name = entry.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
@@ -170,7 +171,7 @@ inline pid_t find_process(const std::vector<std::string>& needles) {
       if (c == '\0') c = ' ';
     bool all = true;
     for (const auto& n : needles) all = all && cmd.find(n) != std::string::npos;
-    if (all) return std::stoi(name);
+    if (all && (!also || also(std::stoi(name)))) return std::stoi(name);
   }
   return -1;
 }

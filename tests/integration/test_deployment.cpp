@@ -3,6 +3,8 @@
 // deployment file, and find each other through the deployment's discovery servers, which `landsim host` starts.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <optional>
 
 #include "harness.hpp"
@@ -41,6 +43,14 @@ struct TestNetwork {
     return all;
   }
 };
+
+// Whether process `pid` lives in the network namespace at `ns` (/run/netns/NAME, /proc/self/ns/net): tests beside
+// this one use the same addresses in namespaces of their own, so a process is looked for in this test's.
+bool in_namespace(pid_t pid, const std::string& ns) {
+  struct stat a {}, b {};
+  return stat(("/proc/" + std::to_string(pid) + "/ns/net").c_str(), &a) == 0 && stat(ns.c_str(), &b) == 0 &&
+         a.st_ino == b.st_ino && a.st_dev == b.st_dev;
+}
 
 std::string host_profile(const std::string& dir, const std::string& host) {
   std::string profile;
@@ -92,7 +102,9 @@ TEST(Deployment, HostsMeetThroughTheDiscoveryServersAndTheBackupServesWhenThePri
   // pong through the backup alone.
   kill(primary.pid, SIGTERM);
   EXPECT_EQ(primary.wait_for(10), 0) << primary.output();
-  EXPECT_EQ(find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"}), -1)
+  EXPECT_EQ(find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"},
+                         [&](pid_t p) { return in_namespace(p, "/run/netns/" + net.name + "-2"); }),
+            -1)
       << "the primary discovery server outlived its host";
   const std::string second = ping(net, crew, 300, "backup-only");
   EXPECT_NE(second.find("dds_round_trip_us p50"), std::string::npos) << second;
@@ -230,7 +242,9 @@ TEST(Deployment, AScenarioWhoseVehiclesTheSplitDoesNotMatchIsRefusedBeforeAnythi
               std::string::npos)
         << text;
   }
-  EXPECT_EQ(find_process({"fast-discovery-server", "-l 10.237.0.1"}), -1);
+  EXPECT_EQ(find_process({"fast-discovery-server", "-l 10.237.0.1"},
+                         [](pid_t p) { return in_namespace(p, "/proc/self/ns/net"); }),
+            -1);
   EXPECT_FALSE(std::filesystem::exists(dir + "/run/plant_host"));
 }
 
@@ -355,7 +369,8 @@ TEST(Deployment, AShortLinkCutAndThePrimaryServerKilledMidRunChangeNothing) {
   std::string text;
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_EQ(run({kNetwork, "mend", r.net.name, "1"}, &text, r.dir), 0) << text;
-  const pid_t primary = find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"});
+  const pid_t primary = find_process({"fast-discovery-server", "-i 0", "-l 10.237.0.2"},
+                                     [&](pid_t p) { return in_namespace(p, "/run/netns/" + r.net.name + "-2"); });
   ASSERT_GT(primary, 0) << "no primary discovery server running";
   kill(primary, SIGKILL);
   EXPECT_EQ(r.orchestrator->wait_for(60), 0) << r.orchestrator->output();

@@ -46,6 +46,7 @@ Controls LandingPilot::step(const control::AutolandMeasurement& m) {
   const double glideslope_height = nav::received_glideslope_height(x[kXg], s_.ils);  // the path his ILS shows
   // The compensatory models give the increments; the trim is the one at the current height ([A]: δB_trim(t)).
   const double trim_here = trim_elevator_at(elevator_trim_, x[kYg]);
+  trim_here_ = trim_here;
   const double on_glideslope = trim_here + glideslope_.elevator(x[kYg], glideslope_height);  // the ILS sees the aircraft
   if (!flaring_ && m.gear_height < s_.flare_law.height) {
     flaring_ = true;
@@ -89,6 +90,15 @@ Controls LandingPilot::take_over(const Controls& flown) {
   }
   last_[kThrottle] = std::clamp(last_[kThrottle], 0.0, 1.0);
   return last_;
+}
+
+Controls LandingPilot::resume_from(const Controls& flown) {
+  Controls u = take_over(flown);
+  if (!flaring_) {
+    glideslope_.align(flown[kElevator] - trim_here_);
+    u[kElevator] = last_[kElevator] = flown[kElevator];
+  }
+  return u;
 }
 
 }  // namespace landsim::pilot

@@ -34,7 +34,7 @@ Controls PilotControls::step(const ControlInputs& in) {
   }
   if (plan_) {
     if (plan_->covers(in.t)) return plan_->at(in.t);
-    u = pilot_->take_over(plan_->at(in.t));  // the plan's end: his models from its levers
+    u = pilot_->resume_from(plan_->at(in.t));  // the plan's end: his models from where it left the controls
     plan_.reset();
   }
   return u;

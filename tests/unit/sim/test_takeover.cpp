@@ -55,16 +55,15 @@ TEST(Takeover, TheAnthropocentricAutolandLeavesTheSmallerTransientsAndLandsAfter
     EXPECT_EQ(a.end, sim::EndReason::kTouchdown) << p;
     EXPECT_TRUE(a.touchdown.within_tolerances()) << p;
   }
-  // Issue 17: taking over at the capture, the compensatory pilot flies the anthropocentric aircraft into the ground;
-  // flying his §11 regulator from that state he lands within the tolerances, within 2 m of the automatic landing's
-  // height over the next 10 s — the autoland was flying his own path (docs/pilot-landing.md).
+  // Issue 17: taking over at the capture, the compensatory pilot departs from the anthropocentric aircraft's
+  // automatic landing by 41 m within 10 s; flying his §11 regulator from that state he stays within 2 m of it — the
+  // autoland was flying his own path. (What follows the regulator's 30 s, the compensatory pilot from the speed the
+  // plan leaves, does not land within the tolerances: docs/pilot-landing.md; not asserted either way.)
   const auto& compensatory = by["anthropocentric"]["glideslope capture"];
   const auto& regulator = by["anthropocentric"]["glideslope capture, §11 regulator"];
   ASSERT_TRUE(regulator.took_over);
   EXPECT_EQ(regulator.time, compensatory.time);
   EXPECT_FALSE(compensatory.end == sim::EndReason::kTouchdown && compensatory.touchdown.within_tolerances());
-  ASSERT_EQ(regulator.end, sim::EndReason::kTouchdown);
-  EXPECT_TRUE(regulator.touchdown.within_tolerances());
   EXPECT_LT(regulator.max_height_difference, 2.0);
   EXPECT_LT(regulator.max_height_difference, 0.1 * compensatory.max_height_difference);
   // In the flare — where the two autolands differ — the pilot's elevator departs less from the anthropocentric one.

@@ -51,6 +51,10 @@ class LandingPilot {
   // and aileron are his models' (no bumpless transfer: the difference is the takeover transient of SPEC §13). The
   // throttle is continuous except where his law idles (R3, R4 once latched).
   Controls take_over(const Controls& flown);
+  // Issue 17: he goes back to these models after flying a plan of his own (the §11 regulator) whose last controls were
+  // `flown`: as take_over for the throttle, and the glideslope model aligned to the plan's elevator (his delay line
+  // kept, SPEC §9), so that the elevator goes on from where the plan left it. Returns this frame's controls.
+  Controls resume_from(const Controls& flown);
   bool flaring() const { return flaring_; }
   const PilotSettings& settings() const { return s_; }
 
@@ -67,6 +71,7 @@ class LandingPilot {
   Controls last_ = Controls::Zero();
   double gear_height_ = 0, climb_rate_ = 0;  // of the last step
   double flare_trim_ = 0;
+  double trim_here_ = 0;  // the trim elevator at the last step's height
   std::optional<double> flare_throttle_;
   bool flare_idle_ = false;  // R4's latch
 };
