@@ -79,6 +79,9 @@ docs-plots: build
 	rm -f $(BUILD)/docs-runs/captures.csv
 	LANDSIM_CAPTURES_CSV=$(BUILD)/docs-runs/captures.csv $(BUILD)/tests/unit/test_control --gtest_filter='LocalizerCapture.*'
 	$(PYTHON) docs/tools/plot_captures.py --tracks $(BUILD)/docs-runs/captures.csv --out docs/img/localizer-captures.png
+	rm -f $(BUILD)/docs-runs/capture_grid.csv
+	LANDSIM_CAPTURE_GRID_CSV=$(BUILD)/docs-runs/capture_grid.csv $(BUILD)/tests/unit/test_sim --gtest_filter='Autoland.TheLocalizerCaptureGrid'
+	$(PYTHON) docs/tools/plot_capture_grid.py --tracks $(BUILD)/docs-runs/capture_grid.csv --out docs/img/capture-grid.png
 	rm -f $(BUILD)/docs-runs/ship_guidance.csv
 	LANDSIM_SHIP_GUIDANCE_CSV=$(BUILD)/docs-runs/ship_guidance.csv $(BUILD)/tests/unit/test_control --gtest_filter='ShipLine*'
 	$(PYTHON) docs/tools/plot_ship_guidance.py --tracks $(BUILD)/docs-runs/ship_guidance.csv --out docs/img/ship-guidance.png

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -87,7 +88,8 @@ TEST(Autoland, FlareThrustLaws) {
 // grid — 15 km at 450 m and 10 km at 300 m, 30°…115°, calm air, moderate turbulence, ±10 m/s across the course —
 // each vectored 20 s before its turn point. The overshoot: the largest DDM beyond the course after crossing it, down
 // to 3 km before the aim point (the frames' localizer_ddm). Asserted: what holds today (docs/autopilot-design.md
-// "The capture grid of the full autoland"); every figure printed.
+// "The capture grid of the full autoland"); every figure printed. With LANDSIM_CAPTURE_GRID_CSV set, every track (a
+// row a second) goes to that file (docs/tools/plot_capture_grid.py; `make docs-plots`).
 TEST(Autoland, TheLocalizerCaptureGrid) {
   const double v = 140 * units::kKnot, deg = units::kDeg;
   double worst_15km = 0, worst = 0;
@@ -113,8 +115,17 @@ TEST(Autoland, TheLocalizerCaptureGrid) {
         std::ofstream(path) << text;
         double overshoot = 0;
         bool crossed = false;
+        const char* tracks = std::getenv("LANDSIM_CAPTURE_GRID_CSV");
+        std::ofstream csv;
+        if (tracks != nullptr) {
+          csv.open(tracks, std::ios::app);
+          if (csv.tellp() == 0) csv << "distance,air,intercept_deg,t,x,z,localizer_ddm\n";
+        }
         sim::run_in_process(sim::load_scenario(path), [&](const sim::Sample& x) {
           if (x.x[kXg] > -3000) return;
+          if (csv.is_open() && x.step % 100 == 0)
+            csv << distance << ',' << air << ',' << a << ',' << x.t << ',' << x.x[kXg] << ',' << x.x[kZg] << ','
+                << x.localizer_ddm << '\n';
           crossed = crossed || x.x[kZg] > 0;
           if (crossed) overshoot = std::max(overshoot, x.localizer_ddm);
         });
