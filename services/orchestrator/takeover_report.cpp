@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "landsim/sim/table.hpp"
 #include "landsim/sim/takeover_study.hpp"
 
 namespace landsim::orchestrator {
@@ -30,7 +31,7 @@ int takeover_report(const std::string& scenario_file, const std::string& csv_fil
                 !o.took_over ? "no takeover" : !touched ? "no touchdown"
                 : o.touchdown.within_tolerances() ? "within" : o.touchdown.violations.front().c_str());
     if (csv.is_open())
-      csv << o.variant << ',' << o.point << ',' << o.time << ',' << o.gear_height << ','
+      csv << sim::csv_field(o.variant) << ',' << sim::csv_field(o.point) << ',' << o.time << ',' << o.gear_height << ','
           << o.max_elevator_difference / units::kDeg << ',' << o.max_height_difference << ','
           << sim::end_reason_name(o.end) << ',' << o.touchdown.past_threshold << ',' << o.touchdown.sink_rate << ','
           << (touched && o.touchdown.within_tolerances()) << '\n';

@@ -19,6 +19,14 @@ std::string quoted(const std::string& text) {
   return q + "\"";
 }
 
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  return text.find_first_of(",\"\r\n") == std::string::npos ? text : quoted(text);
+}
+
+namespace {
+
 // The declared type of column j (table.hpp: INTEGER, TEXT, or none so that a double keeps -0.0).
 std::string declared_type(const Table& t, std::size_t j) {
   bool integers = false, texts = false, others = false;
@@ -93,11 +101,6 @@ Table read_table(const Connection& c, const std::string& name) {
   }
   c.check(rc);
   return t;
-}
-
-// RFC 4180: a field holding a comma, a quote or a line break is quoted, its quotes doubled.
-std::string csv_field(const std::string& text) {
-  return text.find_first_of(",\"\r\n") == std::string::npos ? text : quoted(text);
 }
 
 void put_cell(OutputFile& f, const Cell& cell) {

@@ -202,3 +202,12 @@ TEST(Table, AnUnwritableCsvIsAWriteErrorNamingTheFile) {
 }
 
 }  // namespace
+
+// RFC 4180 for the CSV files written beside the tables (the takeover study's points and variants hold commas:
+// "glideslope capture, §11 regulator", "anthropocentric, takeover").
+TEST(Table, ACsvFieldIsQuotedWhereItMustBe) {
+  EXPECT_EQ(landsim::sim::csv_field("glideslope 150 m"), "glideslope 150 m");
+  EXPECT_EQ(landsim::sim::csv_field("glideslope capture, §11 regulator"), "\"glideslope capture, §11 regulator\"");
+  EXPECT_EQ(landsim::sim::csv_field("a \"quoted\" name"), "\"a \"\"quoted\"\" name\"");
+  EXPECT_EQ(landsim::sim::csv_field("two\nlines"), "\"two\nlines\"");
+}

@@ -26,5 +26,7 @@ void write_sqlite(const std::string& db_file, const std::vector<Table>& tables);
 std::vector<Table> read_sqlite(const std::string& db_file);   // every table, rows in rowid order (for tests)
 // CSV: header, %.17g numbers, empty for NULL, quoted text where needed (RFC 4180); written through sim::OutputFile.
 void write_csv(const std::string& file, const Table& t);
+// RFC 4180: a field holding a comma, a quote or a line break quoted, its quotes doubled; any other as it is.
+std::string csv_field(const std::string& text);
 
 }  // namespace landsim::sim
