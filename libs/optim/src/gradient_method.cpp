@@ -39,16 +39,32 @@ Eigen::MatrixXd free_part(const Eigen::MatrixXd& winv, const std::vector<bool>& 
 
 using Matrix5 = Eigen::Matrix<double, kConstraintSize, kConstraintSize>;
 
+// The minimum-norm step in the metric W⁻¹ that takes G·δθ to −Ψ: ν = (G W⁻¹ Gᵀ)⁻¹Ψ, step = −W⁻¹Gᵀν.
+struct Restoration {
+  ConstraintVector nu;
+  Eigen::VectorXd step;
+};
+Restoration restoration(const ConstraintJacobian& G, const Eigen::MatrixXd& winv, const ConstraintVector& psi) {
+  const Eigen::MatrixXd wG = winv * G.transpose();
+  const Eigen::LDLT<Matrix5> solve(G * wG);
+  if (solve.info() != Eigen::Success || !(solve.vectorD().array() > 0).all())
+    throw std::runtime_error("minimize_capture: I_ΨΨ is singular (the controls do not reach Ψ)");
+  Restoration r{solve.solve(psi), {}};
+  r.step = -(wG * r.nu);
+  return r;
+}
+
 // One step of [A] at the metric W⁻¹ (per unit s): the influence integrals I_ΨΨ = G W⁻¹ Gᵀ, I_ΨJ = G W⁻¹ g,
-// I_JJ = gᵀ W⁻¹ g; ν0 = −I_ΨΨ⁻¹ I_ΨJ; the projected gradient −W⁻¹(g + Gᵀν0) and the restoration
-// −ε W⁻¹Gᵀ I_ΨΨ⁻¹ Ψ (so that G·δθ = −εΨ).
+// I_JJ = gᵀ W⁻¹ g; ν0 = −I_ΨΨ⁻¹ I_ΨJ; the projected gradient −W⁻¹(g + Gᵀν0); and the restoration of εΨ in the metric
+// `restore_winv` (W⁻¹, or W⁻¹ without a free tf's row and column).
 struct Direction {
   ConstraintVector nu0, restore_nu;
   Eigen::VectorXd descent, restore;
   double projected_gradient;  // I_JJ − I_JΨ I_ΨΨ⁻¹ I_ΨJ
 };
 
-Direction direction(const CaptureEvaluation& e, const Eigen::MatrixXd& winv, double epsilon) {
+Direction direction(const CaptureEvaluation& e, const Eigen::MatrixXd& winv, const Eigen::MatrixXd& restore_winv,
+                    double epsilon) {
   const Eigen::VectorXd& g = e.cost_gradient;
   const ConstraintJacobian& G = e.constraint_jacobian;
   const Eigen::VectorXd wg = winv * g;
@@ -62,15 +78,10 @@ Direction direction(const CaptureEvaluation& e, const Eigen::MatrixXd& winv, dou
   d.nu0 = -solve.solve(i_psij);
   d.projected_gradient = std::max(g.dot(wg) + i_psij.dot(d.nu0), 0.0);
   d.descent = -(wg + wG * d.nu0);
-  d.restore_nu = solve.solve(e.psi);
-  d.restore = -epsilon * (wG * d.restore_nu);
+  const Restoration r = restoration(G, restore_winv, e.psi);
+  d.restore_nu = r.nu;
+  d.restore = epsilon * r.step;
   return d;
-}
-
-// The minimum-norm step in the metric W⁻¹ that takes G·δθ to −Ψ: −W⁻¹Gᵀ(G W⁻¹ Gᵀ)⁻¹Ψ.
-Eigen::VectorXd restoration(const ConstraintJacobian& G, const Eigen::MatrixXd& winv, const ConstraintVector& psi) {
-  const Eigen::MatrixXd wG = winv * G.transpose();
-  return -(wG * Eigen::LDLT<Matrix5>(G * wG).solve(psi));
 }
 
 }  // namespace
@@ -110,7 +121,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     const Eigen::VectorXd& g = e.cost_gradient;
     const ConstraintJacobian& G = e.constraint_jacobian;
     if (s == 0) {  // the first cost-descent step moves no node by more than initial_control_step
-      const Direction d0 = direction(e, winv, o.epsilon);
+      const Direction d0 = direction(e, winv, winv, o.epsilon);
       const double peak = d0.descent.head(controls).cwiseAbs().maxCoeff();
       s = peak > 0 ? o.initial_control_step / peak : 1.0;
       if (bfgs) {  // the estimate carries the scale from here on
@@ -126,15 +137,14 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     // minimum-norm restoration would move tf alone (Ψ depends on it strongly: dVz1/dtf ≈ 0.13 m/s² from H1).
     Eigen::MatrixXd restore_metric;
     for (bool more = true; more;) {
-      dir = direction(e, free_part(winv, held), o.epsilon);
-      std::vector<bool> restore_held = held;
-      if (problem.bounds.free_terminal_time) restore_held.back() = true;
-      restore_metric = free_part(winv, restore_held);
+      const Eigen::MatrixXd w = free_part(winv, held);
+      restore_metric = w;
       if (problem.bounds.free_terminal_time) {
-        const Direction by_controls = direction(e, restore_metric, o.epsilon);
-        dir.restore = by_controls.restore;
-        dir.restore_nu = by_controls.restore_nu;
+        std::vector<bool> without_tf = held;
+        without_tf.back() = true;
+        restore_metric = free_part(winv, without_tf);
       }
+      dir = direction(e, w, restore_metric, o.epsilon);
       const Eigen::VectorXd step = s * dir.descent + dir.restore;
       more = false;
       for (Eigen::Index i = 0; i < step.size(); ++i)
@@ -153,7 +163,8 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     rec.cost = e.cost;
     rec.psi_norm = psi_norm(e.psi, o.psi_scale);
     rec.projected_gradient = dir.projected_gradient;
-    rec.stationarity = bfgs ? direction(e, free_part(w0, held), o.epsilon).projected_gradient : dir.projected_gradient;
+    const Eigen::MatrixXd w0_free = free_part(w0, held);
+    rec.stationarity = bfgs ? direction(e, w0_free, w0_free, o.epsilon).projected_gradient : dir.projected_gradient;
     if (it == 0) stationarity0 = rec.stationarity;
 
     const bool feasible = rec.psi_norm <= o.psi_tolerance;
@@ -200,7 +211,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
         if (bt == 0 && bfgs && o.second_order_correction) {
           // A full step that the penalty refuses for Ψ's curvature (the Maratos effect): restore Ψ at the trial
           // point with this point's G before backtracking (Nocedal & Wright, Numerical Optimization §15.6).
-          const Eigen::VectorXd corrected = project(trial + restoration(G, restore_metric, et.psi));
+          const Eigen::VectorXd corrected = project(trial + restoration(G, restore_metric, et.psi).step);
           ++r.evaluations;
           if (acceptable(evaluate_capture(problem, corrected, false), 1.0)) {
             accepted = true;
