@@ -20,7 +20,7 @@ landsim_unit_test(test_sim sim/test_aircraft_file.cpp sim/test_scenario.cpp sim/
                   sim/test_checkpoint_files.cpp sim/test_input_limits.cpp sim/test_table.cpp
                   sim/test_campaign_file.cpp sim/test_ils_loading.cpp sim/test_deployment_file.cpp)
 landsim_unit_test(test_control control/test_holds.cpp control/test_longitudinal_design.cpp control/test_roll_design.cpp
-                  control/test_aircraft_design.cpp control/test_localizer_turn.cpp
+                  control/test_aircraft_design.cpp control/test_localizer_turn.cpp control/test_turn_coordination.cpp
                   control/test_trajectory_autopilot.cpp control/test_roll_channel.cpp
                   control/test_vertical_guidance.cpp control/test_localizer_capture.cpp
                   control/test_ship_line_guidance.cpp)

@@ -13,14 +13,22 @@ RollChannel::RollChannel(const RollRatePlant& plant, double aileron_trim, double
       trim_(aileron_trim),
       frame_(frame),
       xi_hat_(xi_hat),
-      limits_(limits) {}
+      limits_(limits) {
+  // Issue 17: a reference the aircraft can follow — at most a share of the steady roll rate that full aileron holds
+  // against the roll damping, k_ωx δmax ([R] (3) in steady state), the rest left to the loop.
+  limits_.max_roll_rate =
+      std::min(limits_.max_roll_rate, kReferenceRollRateShare * plant.k_wx * limits_.aileron_authority);
+}
 
 double RollChannel::aileron(double bank_command, double bank, double roll_rate) {
   const double target = std::clamp(bank_command, -limits_.max_bank, limits_.max_bank);
   if (!started_ || std::abs(target - last_command_) > 1e-9) {
     if (!started_) ref_ = bank, ref_rate_ = roll_rate;
     started_ = true;
-    if (integral_on_ && std::abs(target - last_command_) > 1e-9) integral_on_ = false;  // a new command: "in the large"
+    if (integral_on_ && std::abs(target - last_command_) > 1e-9) {  // a new command: "in the large"
+      integral_on_ = false;
+      left_integral_ = integral_ - i_.k_gamma * bank;  // its output, faded out below: leaving it is bumpless too
+    }
     last_command_ = target;
   }
   // The reference: the fastest approach to the target within the rate and acceleration limits (bang-bang in
@@ -47,6 +55,7 @@ double RollChannel::aileron(double bank_command, double bank, double roll_rate) 
   }
   double u = s_.k_dgamma * (ref_ - bank) - s_.k_gammadot * roll_rate;
   if (integral_on_) u += integral_ - i_.k_gamma * bank;
+  else u += left_integral_, left_integral_ *= std::exp(-frame_ / plant_.t_wx);
   const double limited = std::clamp(u, -limits_.aileron_authority, limits_.aileron_authority);
   if (integral_on_ && limited == u) integral_ += i_.k_i * (ref_ - bank) * frame_;  // anti-windup
   return trim_ + limited;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -87,8 +88,8 @@ TEST(Autoland, FlareThrustLaws) {
 // Issue 17: the localizer capture of the full autoland (landing flaps 30, 140 kt, the run's plant and air) over the
 // grid — 15 km at 450 m and 10 km at 300 m, 30°…115°, calm air, moderate turbulence, ±10 m/s across the course —
 // each vectored 20 s before its turn point. The overshoot: the largest DDM beyond the course after crossing it, down
-// to 3 km before the aim point (the frames' localizer_ddm). Asserted: what holds today (docs/autopilot-design.md
-// "The capture grid of the full autoland"); every figure printed. With LANDSIM_CAPTURE_GRID_CSV set, every track (a
+// to 3 km before the aim point (the frames' localizer_ddm). Asserted on every capture, SPEC §7: ≤ 0.1 DDM; and in calm
+// air and crosswind |γ| ≤ 30° (+1°), |ωx| ≤ 6°/s, |ω̇x| ≤ 3°/s²; every figure printed (docs/autopilot-design.md "The capture grid of the full autoland"). With LANDSIM_CAPTURE_GRID_CSV set, every track (a
 // row a second) goes to that file (docs/tools/plot_capture_grid.py; `make docs-plots`).
 TEST(Autoland, TheLocalizerCaptureGrid) {
   const double v = 140 * units::kKnot, deg = units::kDeg;
@@ -113,7 +114,8 @@ TEST(Autoland, TheLocalizerCaptureGrid) {
             " m, airspeed: 140 kt, flare_height: 15 m}\nend: {time: 400 s, touchdown: true}\n";
         const std::string path = ::testing::TempDir() + "/capture_grid.yaml";
         std::ofstream(path) << text;
-        double overshoot = 0;
+        double overshoot = 0, max_bank = 0, max_roll_rate = 0, max_roll_acceleration = 0;
+        std::optional<double> last_roll_rate;
         bool crossed = false;
         const char* tracks = std::getenv("LANDSIM_CAPTURE_GRID_CSV");
         std::ofstream csv;
@@ -128,16 +130,25 @@ TEST(Autoland, TheLocalizerCaptureGrid) {
                 << x.localizer_ddm << '\n';
           crossed = crossed || x.x[kZg] > 0;
           if (crossed) overshoot = std::max(overshoot, x.localizer_ddm);
+          max_bank = std::max(max_bank, std::abs(x.x[kGamma]));
+          max_roll_rate = std::max(max_roll_rate, std::abs(x.x[kWx]));
+          if (last_roll_rate)  // the frame is 0.01 s
+            max_roll_acceleration = std::max(max_roll_acceleration, std::abs(x.x[kWx] - *last_roll_rate) / 0.01);
+          last_roll_rate = x.x[kWx];
         });
-        std::printf("%2.0f km  %-20s %5.0f°  overshoot %.3f DDM%s\n", distance / 1000, air, a, overshoot,
-                    overshoot > 0.1 ? "  > 0.1" : "");
+        std::printf("%2.0f km  %-20s %5.0f°  overshoot %.3f DDM%s  max |bank| %.2f°, |wx| %.1f°/s, |wx'| %.1f°/s²\n",
+                    distance / 1000, air, a, overshoot, overshoot > 0.1 ? "  > 0.1" : "", max_bank / deg,
+                    max_roll_rate / deg, max_roll_acceleration / deg);
         worst = std::max(worst, overshoot);
         over += overshoot > 0.1;
-        if (distance == 15000.0) {
-          worst_15km = std::max(worst_15km, overshoot);
-          if (which != "moderate turbulence") EXPECT_LE(overshoot, 0.1) << air << " " << a;  // SPEC §7
+        if (distance == 15000.0) worst_15km = std::max(worst_15km, overshoot);
+        EXPECT_LE(overshoot, 0.1) << distance << " " << air << " " << a;  // SPEC §7
+        if (which != "moderate turbulence") {  // whose gusts roll the aircraft themselves
+          // 30° and the roll channel's overshoot as it leaves the saturated roll-in (0.64° at landing flaps)
+          EXPECT_LE(max_bank, 31 * deg) << distance << " " << air << " " << a;
+          EXPECT_LE(max_roll_rate, 6 * deg) << distance << " " << air << " " << a;
+          EXPECT_LE(max_roll_acceleration, 3 * deg) << distance << " " << air << " " << a;
         }
       }
   std::printf("worst %.3f DDM (15 km: %.3f); %d of 40 captures beyond 0.1 DDM\n", worst, worst_15km, over);
-  EXPECT_LT(worst, 0.15);  // the 10 km captures and the turbulence: within 0.13 today
 }

@@ -15,6 +15,7 @@
 #include "landsim/control/lateral_guidance.hpp"
 #include "landsim/control/roll_channel.hpp"
 #include "landsim/control/trajectory_autopilot.hpp"
+#include "landsim/control/turn_coordination.hpp"
 #include "landsim/control/vertical_guidance.hpp"
 
 namespace landsim::control {
@@ -26,7 +27,7 @@ struct AutolandSettings {
   double vectoring_heading = 0;  // ψ, rad (the course is ψ = 0)
   double altitude = 450;         // m, held until the glideslope capture
   double approach_speed = 72;    // m/s, the autothrottle's target until the flare
-  double k_sideslip = 2.0;       // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
+  double k_sideslip = kTurnCoordination;  // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
   FlareLaw flare;
   std::optional<CapturePath> capture;  // the pilot's glideslope capture; none: from the beam (conventional)
   nav::IlsGeometry ils;

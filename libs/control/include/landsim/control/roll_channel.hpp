@@ -1,13 +1,18 @@
 #pragma once
 // SPEC §6, §7, [R] Fig. 1, 3: the roll channel flying the aircraft. A bank command is shaped by a reference that
-// respects the roll-rate and roll-acceleration limits of SPEC §7 (|ωx| ≤ 6°/s, |ω̇x| ≤ 3°/s²) and the bank limit;
+// respects the roll-rate and roll-acceleration limits of SPEC §7 (|ωx| ≤ 6°/s, |ω̇x| ≤ 3°/s²), the roll rate the
+// aircraft's aileron can hold (kReferenceRollRateShare) and the bank limit;
 // the static loop (2), (10) tracks it "in the large"; near the target — when Δγ = γ − γзад reaches the switching
 // value of [R] (31) — the integral loop (14), (26) takes over, its integrator preset so that the aileron does not
-// jump (bumpless transfer). Discrete time at the frame rate.
+// jump (bumpless transfer); a new command leaves it, its output fading over T_ωx. Discrete time at the frame rate.
 #include "landsim/control/roll_design.hpp"
 #include "landsim/core/units.hpp"
 
 namespace landsim::control {
+
+// The share of the aircraft's full-aileron roll rate k_ωx δmax that the bank reference may ask for (issue 17; at flaps
+// 30 and 140 kt the 747's is 5.0°/s, below SPEC §7's 6°/s: docs/autopilot-design.md, "The roll-in at landing flaps").
+inline constexpr double kReferenceRollRateShare = 1.0;
 
 struct RollLimits {
   double max_bank = 30.0 * units::kDeg;          // rad (F(H) of SPEC §7 is applied by the caller)
@@ -36,6 +41,7 @@ class RollChannel {
   double ref_ = 0.0, ref_rate_ = 0.0;  // the shaped bank reference and its rate
   bool started_ = false, integral_on_ = false;
   double integral_ = 0.0, last_command_ = 0.0;
+  double left_integral_ = 0.0;  // the integral loop's output when a new command left it, fading over T_ωx
 };
 
 }  // namespace landsim::control

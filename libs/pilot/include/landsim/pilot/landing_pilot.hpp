@@ -25,7 +25,7 @@ struct PilotSettings {
   CompensatoryParameters lateral{1.0, 6.0, 0.3, 0.0005};   // K (rad of bank per m of Z)
   control::FlareLaw flare_law{19.3, 0.6, control::FlareThrust::kR2};  // H_flare (gear height, m), thrust law
   double approach_speed = 72;  // m/s
-  double k_sideslip = 2.0;     // turn coordination, as the autoland's
+  double k_sideslip = 2.0;     // turn coordination (his feet: gentler than the autoland's kTurnCoordination)
   nav::IlsGeometry ils;
   // Issue 17: taking over above regulator_floor (m, centre of mass above the runway) he flies the §11 optimal
   // capture re-solved from that moment (sim::pilot_regulator_plan) for its tf, then these models.
