@@ -16,6 +16,8 @@ double psi_norm(const ConstraintVector& psi, const ConstraintVector& scale) {
 
 namespace {
 
+constexpr double kSmallestTerminalTimeRadius = 1e-3;  // s: a backtracked step never shrinks the tf radius below this
+
 // W0_θ⁻¹ as a diagonal: node k, control j ↦ 1 / (W_j · ∫φ_k dt); a free tf ↦ 1 / W_tf.
 Eigen::VectorXd inverse_metric(const CaptureProblem& p, const Controls& w, double w_tf) {
   if ((w.array() <= 0).any() || !(w_tf > 0)) throw std::invalid_argument("minimize_capture: the metric W must be positive");
@@ -111,6 +113,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
   double previous_cost = std::numeric_limits<double>::quiet_NaN();
   int stationary = 0;
   double stationarity0 = 0;
+  double tf_radius = o.terminal_time_radius;
   const auto record = [&](const GradientIteration& rec) {
     r.history.push_back(rec);
     if (o.on_iteration) o.on_iteration(rec);
@@ -183,7 +186,14 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
       return r;
     }
 
-    const Eigen::VectorXd delta = s * descent + restore;
+    Eigen::VectorXd delta = s * descent + restore;
+    // A free tf moves at most tf_radius a step (the whole step scaled with it): docs/optimization.md "Free terminal
+    // time", the valley that the full quasi-Newton step overshoots.
+    bool tf_bounded = false;
+    if (problem.bounds.free_terminal_time && std::abs(delta[delta.size() - 1]) > tf_radius) {
+      delta *= tf_radius / std::abs(delta[delta.size() - 1]);
+      tf_bounded = true;
+    }
     // The full multiplier of this step (W = W0/s), and the exact-penalty weights λ_i ≥ |ν_i|.
     const ConstraintVector nu = nu0 + (o.epsilon / s) * restore_nu;
     lambda = lambda.cwiseMax(1.5 * nu.cwiseAbs());
@@ -230,6 +240,10 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
       return r;
     }
     rec.step = alpha;
+    if (problem.bounds.free_terminal_time) {  // a trust radius on tf: grown by a full step it bounded, else cut
+      if (alpha < 1.0) tf_radius = std::max(alpha * std::abs(delta[delta.size() - 1]), kSmallestTerminalTimeRadius);
+      else if (tf_bounded) tf_radius *= 2.0;
+    }
     record(rec);
     previous_cost = e.cost;
     CaptureEvaluation next = evaluate_capture(problem, r.theta, true);

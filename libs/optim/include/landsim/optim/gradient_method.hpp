@@ -35,6 +35,9 @@ struct GradientOptions {
   Metric metric_update = Metric::kFixed;
   std::optional<Controls> metric;  // W per control; none: the Hessian of L in u, 2·(k4, k5, k6, k7)
   double terminal_time_metric = 1e-5;  // W of a free tf, per s² (docs/optimization.md "Free terminal time")
+  // The largest step of a free tf at the start, s; then doubled after a full step it bounded, and set to the tf step
+  // accepted after a backtracked one (a trust radius on tf alone; issue 17, docs/optimization.md).
+  double terminal_time_radius = 1.0;
   // With kQuasiNewton, after a full step that the penalty refuses, one restoration of Ψ at the trial point before
   // backtracking ([A]'s fixed-metric method is kept as printed).
   bool second_order_correction = true;
