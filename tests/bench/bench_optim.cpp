@@ -2,11 +2,12 @@
 // (CVODES forward + adjoint) per control-grid size, and whole solutions with [A]'s fixed metric and the
 // quasi-Newton metric, with the seed's weights (k3 → |k3|), tf = 30 s — and with tf free from 30 s (issue 17).
 // Counters: iterations, J, ‖Ψ‖ (scaled), first-order residual relative to the start, εr and εk at tf (degrees), tf.
-// And SPEC §12 (BM_IdentifyThenFlyFromH2).
+// And SPEC §12 (BM_IdentifyThenFlyFromH2, BM_PilotWeightsCramerRao).
 #include <benchmark/benchmark.h>
 
 #include "landsim/core/units.hpp"
 #include "landsim/optim/gradient_method.hpp"
+#include "landsim/optim/identifiability.hpp"
 #include "landsim/optim/inverse.hpp"
 #include "optim/h1_fixture.hpp"
 
@@ -102,6 +103,30 @@ void BM_IdentifyThenFlyFromH2(benchmark::State& state) {
   state.counters["h2_ek_deg"] = d.localizer / units::kDeg;
 }
 BENCHMARK(BM_IdentifyThenFlyFromH2)->Iterations(1)->Unit(benchmark::kSecond);
+
+// SPEC §12, what one record can identify at all: the Cramér–Rao bound on the synthetic pilot's weights (H1, tight,
+// 601 samples) at sensor grade, k5 fixed (identifiability.hpp). Counters: the bound on σ(ln k_i) with the start
+// unknown and known, and the sensor-grade multiple at which the worst weight's bound reaches 5 %. ≈ 4 min.
+void BM_PilotWeightsCramerRao(benchmark::State& state) {
+  const optim_test::SolvedCapture pilot = optim_test::solve_h1_capture(true);
+  SensorNoise grade;  // docs/optimization.md's sensor grade
+  grade.state << 0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 0.5, 0.5, 0.5;
+  grade.controls << 1e-4, 1e-4, 1e-4, 1e-4;
+  WeightBound b;
+  for (auto _ : state) b = cramer_rao_bound(pilot.problem, pilot.result.theta, pilot.options, grade, 600);
+  static const char* const kNames[7][2] = {{"k1", "k1_start_known"}, {"k2", "k2_start_known"},
+                                            {"k3", "k3_start_known"}, {"k4", "k4_start_known"},
+                                            {"k5", "k5_start_known"}, {"k6", "k6_start_known"},
+                                            {"k7", "k7_start_known"}};
+  for (int i = 0; i < 7; ++i) {
+    if (i == 4) continue;  // the normalisation
+    state.counters[kNames[i][0]] = b.relative_std[i];
+    state.counters[kNames[i][1]] = b.relative_std_start_known[i];
+  }
+  state.counters["grade_for_5pct"] = 0.05 / b.relative_std.maxCoeff();
+  state.counters["solves"] = b.solves;
+}
+BENCHMARK(BM_PilotWeightsCramerRao)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

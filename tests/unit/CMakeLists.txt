@@ -62,7 +62,7 @@ landsim_library_tool(pilot_identification_report landsim_pilot pilot/pilot_ident
 # docs/campaigns.md "Statistics after AC 120-28D": the exceedance estimates on samples of a known normal.
 landsim_library_test(test_campaign landsim_campaign campaign/test_exceedance.cpp)
 landsim_unit_test(test_optim optim/test_rosenbrock.cpp optim/test_capture_gradient.cpp optim/test_capture_h1.cpp
-                  optim/test_inverse.cpp)
+                  optim/test_inverse.cpp optim/test_identifiability.cpp)
 target_link_libraries(test_optim PRIVATE landsim_optim)
 # services/trajopt/request_checks.hpp: trajopt's requests refused naming the parameter (issue 12).
 landsim_library_test(test_trajopt_checks landsim_trajopt_checks services/test_request_checks.cpp)
