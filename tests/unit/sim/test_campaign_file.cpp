@@ -154,4 +154,16 @@ TEST(CampaignDraw, ARunsValuesComeFromItsIndexAloneAndEachKeyHasItsOwnStream) {
   EXPECT_EQ(std::stod(a[0].text), *a[0].number);
 }
 
+// deploy/campaigns/demo_turbulence.yaml (docs/pilot-landing.md, "make demo"): make demo's world, its turbulence seed
+// the only dispersion, every vehicle a variant.
+TEST(CampaignFile, TheDemoCampaignDrawsOnlyTheTurbulenceSeed) {
+  const Campaign c = load_campaign(std::string(LANDSIM_SOURCE_DIR) + "/deploy/campaigns/demo_turbulence.yaml");
+  EXPECT_EQ(c.runs, 40);
+  ASSERT_EQ(c.dispersions.size(), 1u);
+  EXPECT_EQ(c.variants.size(), 4u);
+  const auto a = draw_run(c, 0), b = draw_run(c, 1);
+  EXPECT_NE(a[0].text, b[0].text);
+  EXPECT_EQ(std::stod(a[0].text), std::floor(std::stod(a[0].text)));  // a seed is an integer
+}
+
 }  // namespace
