@@ -71,7 +71,7 @@ int main(int argc, char** argv) try {
   const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};
   landsim::dds::Service service({.domain = options.domain, .scenario = options.scenario, .name = options.name,
                                  .out = {}, .vehicles = {}, .run = options.run, .secure = options.secure,
-                                 .role = landsim::dds::Role::trajopt});
+                                 .role = landsim::dds::Role::trajopt, .resume = {}, .replay = {}});
   landsim::dds::Participant& participant = service.participant();
   landsim::dds::Reader<landsim::msg::OptimizationRequest> requests(participant);
   landsim::dds::Writer<landsim::msg::OptimizationReply> replies(participant);

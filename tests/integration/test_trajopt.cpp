@@ -342,7 +342,9 @@ TEST(DesiredTrajectoryReply, EveryFieldRoundTripsThroughCdrExactly) {
       landsim::trajopt::put_desired_trajectory(r, d);
       const landsim::control::DesiredTrajectory back = landsim::trajopt::desired_trajectory_of(through_cdr(r));
       EXPECT_TRUE(back == d) << thrust << capture;
-      if (capture) EXPECT_TRUE(std::signbit(back.capture->height[2]));  // −0 stays −0
+      if (capture) {
+        EXPECT_TRUE(std::signbit(back.capture->height[2]));  // −0 stays −0
+      }
     }
 }
 

@@ -13,8 +13,9 @@ namespace landsim::sim {
 
 namespace {
 
-// One entry: 33 words of 8 bytes — vehicle, step, t, x, flown, wind, density, flags (engaged, ship), the ship.
-constexpr int kWords = 3 + kStateSize + kControlSize + 4 + 1 + 9;
+// One entry: 41 words of 8 bytes — vehicle, step, t, x, flown, wind, density, flags (engaged, ship), the ship with
+// its deck motion (ship::write_values).
+constexpr int kWords = 3 + kStateSize + kControlSize + 4 + 1 + ship::kShipStateValues;
 using Words = double[kWords];
 
 void pack(int vehicle, const ControlInputs& in, Words w) {
@@ -28,12 +29,8 @@ void pack(int vehicle, const ControlInputs& in, Words w) {
   for (int k = 0; k < 3; ++k) w[i++] = in.air.wind[k];
   w[i++] = in.air.density;
   integer((in.engaged ? 1 : 0) | (in.ship ? 2 : 0));
-  const ship::ShipState s = in.ship.value_or(ship::ShipState{0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0, 0});
-  w[i++] = s.t;
-  for (int k = 0; k < 3; ++k) w[i++] = s.touchdown_point[k];
-  for (int k = 0; k < 3; ++k) w[i++] = s.velocity[k];
-  w[i++] = s.course;
-  w[i++] = s.approach_heading;
+  ship::write_values(in.ship.value_or(ship::ShipState{0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0, 0, {}}),
+                     &w[i]);
 }
 
 JournalEntry unpack(const Words w) {
@@ -54,13 +51,7 @@ JournalEntry unpack(const Words w) {
   in.air.density = w[i++];
   const long long flags = integer();
   in.engaged = flags & 1;
-  ship::ShipState s;
-  s.t = w[i++];
-  for (int k = 0; k < 3; ++k) s.touchdown_point[k] = w[i++];
-  for (int k = 0; k < 3; ++k) s.velocity[k] = w[i++];
-  s.course = w[i++];
-  s.approach_heading = w[i++];
-  if (flags & 2) in.ship = s;
+  if (flags & 2) in.ship = ship::ship_state_of(&w[i]);
   return e;
 }
 

@@ -56,10 +56,9 @@ void write_recording(CheckpointOut& out, const VehicleRecording::Snapshot& r) {
   if (r.last) write_sample(out, "last", *r.last);
   out.integer("has_ship", r.last_ship.has_value());
   if (r.last_ship) {
-    const auto& s = *r.last_ship;
-    const double d[] = {s.t, s.touchdown_point.x(), s.touchdown_point.y(), s.touchdown_point.z(), s.velocity.x(),
-                        s.velocity.y(), s.velocity.z(), s.course, s.approach_heading};
-    out.numbers("ship", d, 9);
+    double d[ship::kShipStateValues];
+    ship::write_values(*r.last_ship, d);
+    out.numbers("ship", d, ship::kShipStateValues);
   }
 }
 
@@ -71,9 +70,9 @@ VehicleRecording::Snapshot read_recording(CheckpointIn& in) {
   r.last_recorded = in.integer("last_recorded") != 0;
   if (in.integer("has_last")) r.last = read_sample(in, "last");
   if (in.integer("has_ship")) {
-    double d[9];
-    in.numbers("ship", d, 9);
-    r.last_ship = ship::ShipState{d[0], {d[1], d[2], d[3]}, {d[4], d[5], d[6]}, d[7], d[8]};
+    double d[ship::kShipStateValues];
+    in.numbers("ship", d, ship::kShipStateValues);
+    r.last_ship = ship::ship_state_of(d);
   }
   return r;
 }

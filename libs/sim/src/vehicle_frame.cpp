@@ -22,9 +22,9 @@ FrameOutcome fly_frame(const Scenario& s, const Vehicle& v, airframe::Plant& pla
   if (moving_deck(s, v)) {
     if (!ship_at_k) throw std::runtime_error(v.name + ": a landing on a moving deck needs the ship's state of each step");
     // The deck's surface under the centre of mass past the ramp, the ship's state of step k carried over the frame.
-    plant.set_ground([ship = *ship_at_k, ramp = s.tolerances.threshold_x](double t, const State& x) {
+    plant.set_ground([ship = *ship_at_k, ramp = s.tolerances.threshold_x](double t, const State& at) {
       const ship::ShipState now = ship::advanced(ship, t);
-      const Eigen::Vector3d under(x[kXg], 0.0, x[kZg]);
+      const Eigen::Vector3d under(at[kXg], 0.0, at[kZg]);
       return ship::over_deck(now, under, ramp) ? ship::deck_height(now, under) : 0.0;  // before the ramp: the sea
     });
   }

@@ -107,7 +107,7 @@ void write_csv(const Flights& f) {
   const nav::IlsGeometry& ils = f.scenario.vehicles.at(0).autoland->ils;
   const control::CapturePath& p = f.capture.path;
   for (std::size_t k = 0; k < p.x.size(); ++k)
-    out << "pilot_path," << k * 0.1 << ',' << p.x[k] << ',' << p.height[k] << ','
+    out << "pilot_path," << static_cast<double>(k) * 0.1 << ',' << p.x[k] << ',' << p.height[k] << ','
         << nav::glideslope_height(p.x[k], ils) << ",,\n";
   for (const auto& [name, samples] : f.samples)
     for (std::size_t k = 0; k < samples.size(); k += 10) {

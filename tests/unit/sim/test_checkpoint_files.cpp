@@ -96,10 +96,24 @@ TEST(InputJournal, IsCutBackToTheCheckpointsLength) {
       j.append(2, in);
     }
     length = j.flush();
-    in.ship = ship::ShipState{0.5, {1, 2, 3}, {4, 5, 6}, 0.7, 0.8};
+    in.ship = ship::ShipState{0.5, {1, 2, 3}, {4, 5, 6}, 0.7, 0.8, {}};
     in.step = 3;
     j.append(2, in);
     j.flush();
+  }
+  {  // a ship in a seaway: its deck motion is journalled too (a replay flies the same moving deck)
+    const std::string with_ship = path + ".ship";
+    sim::InputJournal j(with_ship, 0);
+    sim::ControlInputs s = in;
+    s.ship = ship::ShipState{0.5, {1, 2, 3}, {4, 5, 6}, 0.7, 0.8, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}};
+    j.append(1, s);
+    const auto back = sim::read_journal(with_ship, j.flush());
+    ASSERT_EQ(back.size(), 1u);
+    ASSERT_TRUE(back[0].inputs.ship);
+    EXPECT_EQ(back[0].inputs.ship->approach_heading, 0.8);
+    EXPECT_EQ(back[0].inputs.ship->motion.heave, 0.1);
+    EXPECT_EQ(back[0].inputs.ship->motion.touchdown_climb_rate, 0.8);
+    std::filesystem::remove(with_ship);
   }
   {
     sim::InputJournal resumed(path, length);  // what followed the checkpoint goes

@@ -29,6 +29,22 @@ struct ShipState {
   DeckMotion motion;                // heave, pitch, roll about the straight motion (zero in still water)
 };
 
+// A state as the run's files keep it (the plant's input journal, the recorder's checkpoint): t, the touchdown point,
+// the velocity, the course, the approach heading and the deck motion's eight values, in this order.
+inline constexpr int kShipStateValues = 17;
+inline void write_values(const ShipState& s, double* out) {
+  const DeckMotion& m = s.motion;
+  const double v[kShipStateValues] = {s.t, s.touchdown_point.x(), s.touchdown_point.y(), s.touchdown_point.z(),
+                                      s.velocity.x(), s.velocity.y(), s.velocity.z(), s.course, s.approach_heading,
+                                      m.heave, m.pitch, m.roll, m.heave_rate, m.pitch_rate, m.roll_rate,
+                                      m.touchdown_height, m.touchdown_climb_rate};
+  for (int i = 0; i < kShipStateValues; ++i) out[i] = v[i];
+}
+inline ShipState ship_state_of(const double* v) {
+  return {v[0], {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, v[7], v[8],
+          DeckMotion{v[9], v[10], v[11], v[12], v[13], v[14], v[15], v[16]}};
+}
+
 // Pure: the ship's state at time t.
 inline ShipState ship_state(const ShipParameters& p, double t) {
   const double track = p.course + p.drift;
