@@ -54,8 +54,12 @@ double RollChannel::aileron(double bank_command, double bank, double roll_rate) 
     }
   }
   double u = s_.k_dgamma * (ref_ - bank) - s_.k_gammadot * roll_rate;
-  if (integral_on_) u += integral_ - i_.k_gamma * bank;
-  else u += left_integral_, left_integral_ *= std::exp(-frame_ / plant_.t_wx);
+  if (integral_on_) {
+    u += integral_ - i_.k_gamma * bank;
+  } else {
+    u += left_integral_;
+    left_integral_ *= std::exp(-frame_ / plant_.t_wx);
+  }
   const double limited = std::clamp(u, -limits_.aileron_authority, limits_.aileron_authority);
   if (integral_on_ && limited == u) integral_ += i_.k_i * (ref_ - bank) * frame_;  // anti-windup
   return trim_ + limited;

@@ -187,8 +187,8 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     }
 
     Eigen::VectorXd delta = s * descent + restore;
-    // A free tf moves at most tf_radius a step (the whole step scaled with it): docs/optimization.md "Free terminal
-    // time", the valley that the full quasi-Newton step overshoots.
+    // A free tf moves at most tf_radius a step (the whole step scaled with it): the valley that the full
+    // quasi-Newton step overshoots (docs/optimization.md §4a, "A trust radius on tf").
     bool tf_bounded = false;
     if (problem.bounds.free_terminal_time && std::abs(delta[delta.size() - 1]) > tf_radius) {
       delta *= tf_radius / std::abs(delta[delta.size() - 1]);

@@ -29,7 +29,7 @@ struct ShipState {
   DeckMotion motion;                // heave, pitch, roll about the straight motion (zero in still water)
 };
 
-// A state as the run's files keep it (the plant's input journal, the recorder's checkpoint): t, the touchdown point,
+// A state as the run's files keep it (the control services' input journal, the recorder's checkpoint): t, the touchdown point,
 // the velocity, the course, the approach heading and the deck motion's eight values, in this order.
 inline constexpr int kShipStateValues = 17;
 inline void write_values(const ShipState& s, double* out) {
