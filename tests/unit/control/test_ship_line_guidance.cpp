@@ -29,7 +29,8 @@ constexpr double kLateralTolerance = 15, kHeadingTolerance = 2 * kDeg;  // "on t
 constexpr double kHold = 90;                                // s flown after the analytic end
 // The flown time (until |Z| < 15 m and |Δψ| < 2° for good) against the analytic minimum at γ0: the roll channel
 // needs 7 s to roll in and 12 s to reverse, the program is planned 5° inside γ0, and the linear law settles the last
-// tens of metres slowly (docs/guidance.md, "Flown on the nonlinear aircraft"). Measured worst: 1.85.
+// tens of metres slowly (docs/guidance.md, "Flown on the nonlinear aircraft"). Measured worst: 1.79 (1.85 before
+// issue 17's turn coordination).
 constexpr double kMaxTimeRatio = 2.0;
 
 // The world of one flight, in the seed's terms: azimuths from north clockwise, deg; Xg north, Zg east.
