@@ -173,6 +173,10 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     for (auto& [id, r] : vehicles) r.frames->flush();
     return recording.store();
   };
+  const auto write_event = [&](const landsim::msg::Event& m) {
+    event_csv.line("%u,%lld,%.17g,%s,%s,\"%s\"", m.vehicle(), static_cast<long long>(m.step()), m.t(),
+                   m.source().c_str(), m.kind().c_str(), m.text().c_str());
+  };
   while (checkpoints.wait(take, vehicles, ship_last, files, flush)) {
     for (auto& m : st) {
       sim::CsvRow row;
@@ -228,8 +232,7 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
     }
     for (auto& m : ev) {
       checkpoints.heard(m);
-      event_csv.line("%u,%lld,%.17g,%s,%s,\"%s\"", m.vehicle(), static_cast<long long>(m.step()), m.t(),
-                     m.source().c_str(), m.kind().c_str(), m.text().c_str());
+      write_event(m);
     }
     st.clear(), ai.clear(), co.clear(), en.clear(), sh.clear(), ev.clear();
 
@@ -286,8 +289,13 @@ int record(landsim::dds::Service& service, const sim::Scenario& s, const std::st
   }
   {
     std::lock_guard<std::mutex> lock(p.mutex());
-    recording.take();  // what came with the stop
+    // What came with the stop, its events too (the services' last words, this recorder's own "recorded"): so that
+    // events.csv holds every event recording.db does.
+    recording.take();
+    for (auto& m : events.pending()) ev.push_back(std::move(m));
+    events.pending().clear();
   }
+  for (const auto& m : ev) write_event(m);
   recording.finish();
   for (RawCsv* f : {&state_csv, &air_csv, &controls_csv, &end_csv, &ship_csv, &event_csv}) f->close();
   for (auto& [id, r] : vehicles) r.frames->close();
