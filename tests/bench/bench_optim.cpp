@@ -109,9 +109,7 @@ BENCHMARK(BM_IdentifyThenFlyFromH2)->Iterations(1)->Unit(benchmark::kSecond);
 // unknown and known, and the sensor-grade multiple at which the worst weight's bound reaches 5 %. ≈ 4 min.
 void BM_PilotWeightsCramerRao(benchmark::State& state) {
   const optim_test::SolvedCapture pilot = optim_test::solve_h1_capture(true);
-  SensorNoise grade;  // docs/optimization.md's sensor grade
-  grade.state << 0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 0.5, 0.5, 0.5;
-  grade.controls << 1e-4, 1e-4, 1e-4, 1e-4;
+  const SensorNoise grade = optim_test::sensor_grade();
   WeightBound b;
   for (auto _ : state) b = cramer_rao_bound(pilot.problem, pilot.result.theta, pilot.options, grade, 600);
   static const char* const kNames[7][2] = {{"k1", "k1_start_known"}, {"k2", "k2_start_known"},

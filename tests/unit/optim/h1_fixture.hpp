@@ -4,6 +4,7 @@
 
 #include "airframe/b747_fixture.hpp"
 #include "landsim/optim/gradient_method.hpp"
+#include "landsim/optim/identifiability.hpp"
 #include "landsim/optim/inverse.hpp"
 
 namespace optim_test {
@@ -72,6 +73,14 @@ inline landsim::optim::InverseProblem record_of(const landsim::optim::CapturePro
   return ip;
 }
 
+// The sensor grade of docs/optimization.md (§12's "full sensor-grade noise"): 0.05 m/s, 1e-4 rad/s, 1e-4 rad, 0.5 m;
+// controls 1e-4.
+inline landsim::optim::SensorNoise sensor_grade() {
+  landsim::optim::SensorNoise n;
+  n.state << 0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 0.5, 0.5, 0.5;
+  n.controls << 1e-4, 1e-4, 1e-4, 1e-4;
+  return n;
+}
 inline landsim::optim::CriterionWeights wrong_guess(const landsim::optim::CriterionWeights& truth) {
   landsim::optim::CriterionWeights guess = truth;  // every free weight off by 30–50 %
   guess.k1 *= 1.5;

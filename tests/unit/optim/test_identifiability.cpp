@@ -20,9 +20,7 @@ TEST(Identifiability, TheBoundFollowsTheNoiseAndAKnownStartOnlyTightensIt) {
   o.max_iterations = 300;
   const GradientResult pilot = minimize_capture(p, p.grid.constant(p.criterion.trim), o);
   ASSERT_EQ(pilot.status, GradientStatus::kConverged);
-  SensorNoise grade;  // docs/optimization.md's sensor grade
-  grade.state << 0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 0.5, 0.5, 0.5;
-  grade.controls << 1e-4, 1e-4, 1e-4, 1e-4;
+  const SensorNoise grade = optim_test::sensor_grade();
   SensorNoise doubled = grade;
   doubled.state *= 2.0;
   doubled.controls *= 2.0;
