@@ -28,9 +28,9 @@ vehicles:
       trim: {airspeed: 140 kt, flight_path: -3 deg, flight_path_reference: ground, height: 150 m, x: -2862 m, z: 0 m, track: 0 deg}
     pilot:
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}
-      flare_height: 36.2 m
-      flare_thrust: R1
+      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+      flare_height: 32.4 m
+      flare_thrust: R2
       airspeed: 140 kt
   - name: takeover
     initial:
@@ -38,9 +38,9 @@ vehicles:
     autoland: {vectoring_heading: -25 deg, altitude: 150 m, airspeed: 140 kt, flare_height: 15 m}
     pilot:
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}
-      flare_height: 36.2 m
-      flare_thrust: R1
+      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+      flare_height: 32.4 m
+      flare_thrust: R2
       airspeed: 140 kt
     takeover: {height: 60 m}
 end: {time: 120 s, touchdown: true}

@@ -25,15 +25,15 @@ vehicles:
                                 desired_trajectory: anthropocentric}
     pilot: &pilot
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}   # K_y = 0.162 deg/m
-      flare_height: 36.2 m     # H_opt and the law of `landsim flare-zone deploy/scenarios/pilot_landing.yaml`
-      flare_thrust: R1
+      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+      flare_height: 32.4 m     # H_opt and the law of `landsim flare-zone deploy/scenarios/pilot_landing.yaml`
+      flare_thrust: R2
       airspeed: 140 kt
   - name: anthropocentric, takeover
     initial: *start
     autoland: *anthropocentric
     pilot: *pilot
-    takeover: {height: 36.2 m}    # the pilot's own flare height
+    takeover: {height: 32.4 m}    # the pilot's own flare height
   - name: conventional
     initial: *start
     autoland: &conventional {vectoring_heading: -45 deg, altitude: 450 m, airspeed: 140 kt, flare_height: 15 m,
@@ -43,5 +43,5 @@ vehicles:
     initial: *start
     autoland: *conventional
     pilot: *pilot
-    takeover: {height: 36.2 m}    # the pilot's own flare height
+    takeover: {height: 32.4 m}    # the pilot's own flare height
 end: {time: 300 s, touchdown: true}

@@ -11,8 +11,8 @@ initial:
   trim: {airspeed: 140 kt, height: 80 m, x: -1526.5 m, flight_path: -3 deg}
 pilot:
   glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-  flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}   # K_y = 0.162 deg/m, in rad/m
-  flare_height: 36.2 m      # H_opt of `landsim flare-zone` on this file
-  flare_thrust: R1
+  flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m, in rad/m
+  flare_height: 32.4 m      # H_opt of `landsim flare-zone` on this file
+  flare_thrust: R2
   airspeed: 140 kt
 end: {time: 120 s, touchdown: true}

@@ -32,8 +32,8 @@ vehicles:
     pilot: &pilot               # the pilot of pilot_landing.yaml, his flare for this deck:
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
       flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
-      flare_height: 27.2 m     # H_opt and law of `landsim flare-zone deploy/scenarios/ship_landing.yaml --vehicle 2`
-      flare_thrust: R4
+      flare_height: 26.2 m     # H_opt and law of `landsim flare-zone deploy/scenarios/ship_landing.yaml --vehicle 2`
+      flare_thrust: R2
       airspeed: 140 kt
   - name: anthropocentric, takeover
     initial:
@@ -41,7 +41,7 @@ vehicles:
     ship_approach: *approach
     autoland: *anthropocentric
     pilot: *pilot
-    takeover: {height: 27.2 m}    # the pilot's own flare height on this deck
+    takeover: {height: 26.2 m}    # the pilot's own flare height on this deck
 # The deck: the 747 is the aircraft we model, so a notional deck of its size — the ramp 300 m before the touchdown
 # point, a landing area 60 m wide (half of it less half the main-gear track) whose touchdown zone runs 100…700 m past
 # the ramp. Stopping on it is not modelled (docs/ship-landing.md).

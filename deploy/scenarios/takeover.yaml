@@ -11,9 +11,9 @@ initial:
 autoland: {vectoring_heading: -45 deg, altitude: 450 m, airspeed: 140 kt, desired_trajectory: anthropocentric}
 pilot:
   glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-  flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}   # K_y = 0.162 deg/m
-  flare_height: 36.2 m
-  flare_thrust: R1
+  flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+  flare_height: 32.4 m
+  flare_thrust: R2
   airspeed: 140 kt
 takeover: {height: 60 m}
 end: {time: 300 s, touchdown: true}

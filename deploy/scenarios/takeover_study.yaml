@@ -14,9 +14,9 @@ vehicles:
     autoland: {vectoring_heading: -45 deg, altitude: 450 m, airspeed: 140 kt, desired_trajectory: anthropocentric}
     pilot: &pilot
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
-      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.002827}   # K_y = 0.162 deg/m
-      flare_height: 36.2 m     # H_opt and the law of `landsim flare-zone deploy/scenarios/pilot_landing.yaml`
-      flare_thrust: R1
+      flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
+      flare_height: 32.4 m     # H_opt and the law of `landsim flare-zone deploy/scenarios/pilot_landing.yaml`
+      flare_thrust: R2
       airspeed: 140 kt
   - name: conventional
     initial:

@@ -32,7 +32,7 @@ def main():
         ax.fill_between(k, [p[1] for p in pts], [p[2] for p in pts], color="tab:green", alpha=0.45, step=None,
                         label="allowable flare heights")
         ax.plot(k, [p[1] for p in pts], "v-", color="tab:red", ms=4, label="H_min (below: sink too high)")
-        ax.plot(k, [p[2] for p in pts], "^-", color="tab:blue", ms=4, label="H_max (above: too long)")
+        ax.plot(k, [p[2] for p in pts], "^-", color="tab:blue", ms=4, label="H_max (above: too long, or too slow)")
         if best and best[1] == law:
             ax.plot([best[2]], [0.5 * (best[3] + best[4])], "k*", ms=12, label="optimum H_opt")
         ax.set_xscale("log")
@@ -44,7 +44,7 @@ def main():
             ax.text(0.5, 0.5, "no allowable height", transform=ax.transAxes, ha="center")
     axes[0].set_ylabel("flare-start height (main gear), m")
     axes[0].legend(loc="upper right", fontsize=8)
-    fig.suptitle("Allowable flare-height zones of the modelled pilot (T_D 2 s, T1 0.2 s, τ 0.3 s), B747-100, calm air")
+    fig.suptitle("Allowable flare-height zones of the modelled pilot (T_D 2 s, T1 0.2 s, τ 0.3 s), B747-100, calm air; touchdown within 61–823 m, sink ≤ 1.83 m/s, speed ≥ approach − 10 kt")
     fig.tight_layout()
     fig.savefig(a.out, dpi=90)
 

@@ -53,7 +53,7 @@ int flare_zone_report(const std::string& scenario_file, const std::string& chart
   std::cout << std::fixed << std::setprecision(2) << "flare-height zones (SPEC §10) for the pilot T_D " << p.td << " s, T1 " << p.t1
             << " s, τ " << p.tau << " s; touchdown " << setup.tolerances.min_past_threshold << "…"
             << setup.tolerances.max_past_threshold << " m past the threshold, sink ≤ " << setup.tolerances.max_sink
-            << " m/s\n";
+            << " m/s, airspeed ≥ approach − " << setup.max_speed_loss / units::kKnot << " kt\n";
   const pilot::FlareOptimum best = pilot::optimise_flare(fly, laws, gains);
   for (control::FlareThrust law : laws) {  // each law's best zone
     const pilot::FlareZone* b = nullptr;

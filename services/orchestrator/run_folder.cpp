@@ -251,7 +251,10 @@ std::string summary_table(const sim::Scenario& s, const sim::RunResult& r) {
           << std::setprecision(2) << (v.last.x[kTheta] - t.pitch) / units::kDeg << " deg along the line)\n"
           << std::setprecision(1);
       for (const auto& line : t.violations) o << "      " << line << "\n";
-      for (const auto& line : sim::touchdown_causes(t, s.vehicle(v.vehicle).approach_speed())) o << "      " << line << "\n";
+      const sim::Vehicle& flown = s.vehicle(v.vehicle);
+      const bool pilots_flare_in_turbulence = flown.pilot_lands() && s.atmosphere.wind.turbulence().has_value();
+      for (const auto& line : sim::touchdown_causes(t, flown.approach_speed(), pilots_flare_in_turbulence))
+        o << "      " << line << "\n";
     }
   }
   return o.str();

@@ -11,6 +11,7 @@ const char* to_string(FlareOutcome o) {
     case FlareOutcome::kTooHard: return "too hard";
     case FlareOutcome::kTooLong: return "too long";
     case FlareOutcome::kTooShort: return "too short";
+    case FlareOutcome::kTooSlow: return "too slow";
     case FlareOutcome::kOther: return "outside";
   }
   return "?";

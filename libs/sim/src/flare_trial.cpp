@@ -61,6 +61,7 @@ pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_hei
   pilot::FlareTrial trial;
   trial.sink_rate = -r.last.climb_rate;
   trial.past_threshold = r.last.x[kXg] - setup.tolerances.threshold_x;
+  trial.airspeed = r.last.airspeed;
   trial.touched_down = r.reason == EndReason::kTouchdown;
   if (!trial.touched_down) return trial;  // stalled, diverged or floated away: outside
   const TouchdownReport t = evaluate_touchdown(r.last, setup.tolerances);
@@ -68,6 +69,7 @@ pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_hei
   if (t.past_threshold > setup.tolerances.max_past_threshold) trial.outcome = pilot::FlareOutcome::kTooLong;
   else if (t.sink_rate > setup.tolerances.max_sink) trial.outcome = pilot::FlareOutcome::kTooHard;
   else if (t.past_threshold < setup.tolerances.min_past_threshold) trial.outcome = pilot::FlareOutcome::kTooShort;
+  else if (t.airspeed < v.pilot->approach_speed - setup.max_speed_loss) trial.outcome = pilot::FlareOutcome::kTooSlow;
   else if (!t.within_tolerances()) trial.outcome = pilot::FlareOutcome::kOther;
   else trial.outcome = pilot::FlareOutcome::kWithin;
   return trial;

@@ -18,7 +18,8 @@ std::string format(const char* what, double value, const char* relation, double 
 
 }  // namespace
 
-std::vector<std::string> touchdown_causes(const TouchdownReport& r, double approach_speed) {
+std::vector<std::string> touchdown_causes(const TouchdownReport& r, double approach_speed,
+                                          bool pilots_flare_in_turbulence) {
   if (r.within_tolerances()) return {};
   constexpr double kKnot = units::kKnot;
   const double deficit = (approach_speed - r.airspeed) / kKnot;  // kt below the approach speed
@@ -31,7 +32,16 @@ std::vector<std::string> touchdown_causes(const TouchdownReport& r, double appro
                   deficit, approach_speed / kKnot);
     causes.push_back(line);
   }
-  if (r.violations.size() > causes.size()) {  // a cause explains one violation
+  std::size_t explained = causes.size();  // the pitch
+  const int flare_limits = !r.within.sink + !r.within.not_long + !r.within.not_short;
+  if (pilots_flare_in_turbulence && flare_limits > 0) {
+    causes.push_back(
+        "why: the pilot flew his own flare in turbulence — [A]'s law (SPEC §10) takes the elevator from the height "
+        "below H_flare, with no sink-rate term but its lead T1, and over the seed's ranges it lands within in about "
+        "half the draws of light turbulence (docs/pilot-landing.md \"A takeover in the weather\")");
+    explained += flare_limits;
+  }
+  if (r.violations.size() > explained) {
     const char* which = causes.empty() ? "the touchdown state" : "for the other limits, the touchdown state";
     if (std::isfinite(deficit))
       std::snprintf(line, sizeof line, "why: %s shows no cause (touchdown at %.0f kt, %.0f kt %s the approach speed)",

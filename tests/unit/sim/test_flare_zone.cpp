@@ -60,3 +60,42 @@ TEST(FlareZone, OnThe747BelowTheZoneTheSinkIsTooHighAboveItTheTouchdownTooLong) 
   EXPECT_EQ(inside.outcome, pilot::FlareOutcome::kWithin);
   EXPECT_EQ(above.outcome, pilot::FlareOutcome::kTooLong);
 }
+
+// The speed floor (docs/pilot-landing.md "The speed floor"): a flare that bleeds more than 10 kt below the approach
+// speed is outside the zone at any height — the calm-air optimum without it (R1, K_y 0.162 deg/m, 36.2 m) touched
+// down 17 kt slow; with it the optimum is the seed's own law and gain (R2, K_y 0.075 deg/m), from 32.4 m.
+TEST(FlareZone, AFlareThatBleedsTheSpeedIsOutsideTheZone) {
+  sim::FlareTrialSetup setup{
+      sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/pilot_landing.yaml"),
+      sim::flare_zone_tolerances()};
+  const double approach = setup.scenario.vehicles.front().pilot->approach_speed;
+  const double k_y = 0.162 * units::kDeg;
+  const auto slow = sim::fly_flare_trial(setup, 36.2, control::FlareThrust::kR1, k_y);
+  std::printf("R1, K_y 0.162 deg/m from 36.2 m: %s, %.1f m/s at touchdown (floor %.1f m/s), sink %.2f m/s\n",
+              pilot::to_string(slow.outcome), slow.airspeed, approach - setup.max_speed_loss, slow.sink_rate);
+  EXPECT_EQ(slow.outcome, pilot::FlareOutcome::kTooSlow);
+  EXPECT_LT(slow.airspeed, approach - setup.max_speed_loss);
+  setup.max_speed_loss = 1e9;  // no floor: the same flare is within
+  EXPECT_EQ(sim::fly_flare_trial(setup, 36.2, control::FlareThrust::kR1, k_y).outcome, pilot::FlareOutcome::kWithin);
+}
+
+TEST(FlareZone, WithTheSpeedFloorTheOptimumIsTheSeedsLawAndGain) {
+  sim::FlareTrialSetup setup{
+      sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/pilot_landing.yaml"),
+      sim::flare_zone_tolerances()};
+  const auto best = pilot::optimise_flare(sim::flare_trials(setup),
+                                          {control::FlareThrust::kR1, control::FlareThrust::kR2,
+                                           control::FlareThrust::kR3, control::FlareThrust::kR4},
+                                          {pilot::kFlareRanges.gain.min, pilot::kFlareRanges.gain.max});
+  const auto& z = best.best;
+  std::printf("optimum: R%d, K_y %.3f deg/m, zone %.2f … %.2f m, H_opt %.2f m, ΔH/H_opt %.3f\n",
+              static_cast<int>(z.law) + 1, z.k_y / units::kDeg, z.h_min, z.h_max, z.optimum(), z.relative_width());
+  EXPECT_EQ(z.law, control::FlareThrust::kR2);  // the seed's law (R4 ties: it never idles inside this zone)
+  EXPECT_NEAR(z.k_y, pilot::kFlareRanges.gain.min, 1e-9);  // the seed's K_y, the range's lower end
+  EXPECT_NEAR(z.optimum(), 32.4, 0.2);  // the scenarios' flare height
+  for (double h : {z.h_min, z.optimum(), z.h_max}) {
+    const auto t = sim::fly_flare_trial(setup, h, z.law, z.k_y);
+    EXPECT_EQ(t.outcome, pilot::FlareOutcome::kWithin) << h;
+    EXPECT_GE(t.airspeed, setup.scenario.vehicles.front().pilot->approach_speed - setup.max_speed_loss) << h;
+  }
+}

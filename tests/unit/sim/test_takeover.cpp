@@ -37,7 +37,7 @@ TEST(Takeover, ThePilotFliesFromTheTakeoverOnAndTheThrottleLeverDoesNotJump) {
 
 TEST(Takeover, TheAnthropocentricAutolandLeavesTheSmallerTransientsAndLandsAfterEveryTakeoverOnTheGlideslope) {
   const sim::Scenario s = study_scenario();
-  const auto outcomes = sim::takeover_study(s, sim::standard_takeover_points(36.2));
+  const auto outcomes = sim::takeover_study(s, sim::standard_takeover_points(32.4));
   std::map<std::string, std::map<std::string, sim::TakeoverOutcome>> by;  // variant → point → outcome
   for (const auto& o : outcomes) {
     by[o.variant][o.point] = o;

@@ -76,6 +76,25 @@ TEST(TouchdownEvaluation, ANoseHighTouchdownWellBelowTheApproachSpeedIsExplained
   EXPECT_TRUE(sim::touchdown_causes(sim::evaluate_touchdown(good(), {}), 72.0).empty());
 }
 
+// A float or a hard landing after the pilot's own flare in turbulence is his flare law's (TakeoverFlare.*); in calm
+// air, or flown by the autoland, the state shows no cause.
+TEST(TouchdownEvaluation, ALongOrHardLandingAfterThePilotsFlareInTurbulenceIsExplained) {
+  sim::Sample s = good();
+  s.x[kXg] = 700.0;  // 1000 m past the threshold
+  s.climb_rate = -3.5;
+  const auto pilots = sim::touchdown_causes(sim::evaluate_touchdown(s, {}), 72.0, true);
+  ASSERT_EQ(pilots.size(), 1u);  // both limits are the flare's
+  EXPECT_NE(pilots[0].find("the pilot flew his own flare in turbulence"), std::string::npos) << pilots[0];
+  const auto autoland = sim::touchdown_causes(sim::evaluate_touchdown(s, {}), 72.0, false);
+  ASSERT_EQ(autoland.size(), 1u);
+  EXPECT_NE(autoland[0].find("shows no cause"), std::string::npos) << autoland[0];
+  sim::Sample crabbed = good();
+  crabbed.x[kPsi] = 6.0 * units::kDeg;  // not a flare's limit
+  const auto heading = sim::touchdown_causes(sim::evaluate_touchdown(crabbed, {}), 72.0, true);
+  ASSERT_EQ(heading.size(), 1u);
+  EXPECT_NE(heading[0].find("shows no cause"), std::string::npos) << heading[0];
+}
+
 TEST(TouchdownEvaluation, TheMonitorSeesGlideslopeDeviationLoadFactorAndBankLimit) {
   sim::ApproachMonitor m;
   sim::Sample s = good();

@@ -1,7 +1,7 @@
 #pragma once
 // SPEC §10, [A] §3: the allowable flare-height zone [H_min, H_max] of a pilot (T_D, T1, τ), a thrust law Ri and a
 // gain K_y — the flare-start heights from which the touchdown is within the tolerances (below H_min the sink rate is
-// too high, above H_max the touchdown too long) — and the optimum max ΔH_allowable / H_opt over (Ri, K_y), H_opt the
+// too high, above H_max the touchdown too long; a flare that bleeds the speed is out at any height) — and the optimum max ΔH_allowable / H_opt over (Ri, K_y), H_opt the
 // zone's centre. Directed search, not a blind grid: a coarse scan of heights, bisection on each edge of the widest
 // interval that passes; golden-section search on log K_y per law. The flights themselves are the caller's (a
 // FlareTrialFunction), so the search stays pure.
@@ -12,13 +12,14 @@
 
 namespace landsim::pilot {
 
-enum class FlareOutcome { kWithin, kTooHard, kTooLong, kTooShort, kOther };
+enum class FlareOutcome { kWithin, kTooHard, kTooLong, kTooShort, kTooSlow, kOther };
 const char* to_string(FlareOutcome o);
 
 struct FlareTrial {
   FlareOutcome outcome = FlareOutcome::kOther;
   double sink_rate = 0;       // m/s at touchdown
   double past_threshold = 0;  // m
+  double airspeed = 0;        // m/s at touchdown
   bool touched_down = false;  // false: stalled, diverged or floated away (outcome kOther)
 };
 

@@ -2,6 +2,7 @@
 // SPEC §10: one flare flown by the modelled pilot on the nonlinear aircraft — on the glideslope from `lead` metres
 // above the flare height, the flare from there with the law and K_y asked — judged against the zone's tolerances:
 // the trial function the flare-zone search of libs/pilot calls (docs/pilot-landing.md).
+#include "landsim/core/units.hpp"
 #include "landsim/pilot/flare_zone.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/touchdown_tolerances.hpp"
@@ -12,6 +13,9 @@ struct FlareTrialSetup {
   Scenario scenario;  // aircraft, atmosphere, frame; vehicle 1: its configuration, trimmed state and pilot
   TouchdownTolerances tolerances;
   double lead = 10.0;  // m of glideslope flown before the flare height
+  // The touchdown's speed floor: at most this far below the pilot's approach speed (10 kt: Boeing's 747 warning of
+  // a tail strike at 10–12° of pitch once 10–15 kt below Vref; docs/pilot-landing.md "The speed floor").
+  double max_speed_loss = 10.0 * units::kKnot;
 };
 
 // The zone's tolerances: the touchdown distances of SPEC §15 with a normal landing's sink rate, 1.83 m/s (6 ft/s,

@@ -57,10 +57,12 @@ struct Vehicle {
 
   // Onto the ship's line, then the autoland in the deck's axes (ship/deck_axes.hpp).
   bool lands_on_deck() const { return ship_approach && autoland; }
+  // The pilot flies the landing (his flare, SPEC §10): he takes over or there is no autoland.
+  bool pilot_lands() const { return pilot && (takeover || !autoland); }
   // The approach speed of whoever flies the landing (m/s): the pilot's if he takes over or there is no autoland,
   // else the autoland's, else the trim's airspeed; NaN for a given initial state without either.
   double approach_speed() const {
-    if (pilot && (takeover || !autoland)) return pilot->approach_speed;
+    if (pilot_lands()) return pilot->approach_speed;
     if (autoland) return autoland->approach_speed;
     return trim ? trim->airspeed : std::numeric_limits<double>::quiet_NaN();
   }

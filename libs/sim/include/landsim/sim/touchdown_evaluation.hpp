@@ -31,8 +31,11 @@ TouchdownReport evaluate_touchdown(const Sample& touchdown, const TouchdownToler
 // landing within its tolerances or why not; docs/touchdown.md "Why not"): a line a cause found, none if the landing
 // is within them. A nose-high touchdown at least 10 kt below the approach speed flown (approach_speed, m/s) is the
 // slow aircraft's attitude — Boeing's 747 tail-strike warning, 10–12° of pitch at 10–15 kt below Vref; a violation
-// with no cause the state shows is said to be unexplained by it.
-std::vector<std::string> touchdown_causes(const TouchdownReport& report, double approach_speed);
+// with no cause the state shows is said to be unexplained by it. A touchdown too long, too short or too hard after
+// the pilot's own flare in turbulence (pilots_flare_in_turbulence) is that flare law's: in light turbulence it lands
+// within in about half the draws whatever its parameters (TakeoverFlare.*, docs/pilot-landing.md).
+std::vector<std::string> touchdown_causes(const TouchdownReport& report, double approach_speed,
+                                          bool pilots_flare_in_turbulence = false);
 
 // Over the approach (SPEC §15): fed every recorded sample of one vehicle, in the axes of its landing
 // (deck_landing.hpp's in_landing_axes). Every figure is of the final approach and landing: from the glideslope's
