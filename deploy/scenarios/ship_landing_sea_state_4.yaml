@@ -33,8 +33,8 @@ vehicles:
     pilot: &pilot               # the pilot of pilot_landing.yaml, his flare for this deck:
       glideslope: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.0015}
       flare: {T_D: 2 s, T1: 0.2 s, delay: 0.3 s, gain: 0.001309}   # K_y = 0.075 deg/m
-      flare_height: 26.2 m     # H_opt and law of `landsim flare-zone deploy/scenarios/ship_landing.yaml --vehicle 2`
-      flare_thrust: R2
+      flare_height: 26.2 m     # H_opt of `landsim flare-zone deploy/scenarios/ship_landing.yaml --vehicle 2`
+      flare_thrust: R4           # ties R2 there; idling once the path turns up, it stops a float in more wind (docs/ship-landing.md)
       airspeed: 140 kt
   - name: anthropocentric, takeover
     initial:

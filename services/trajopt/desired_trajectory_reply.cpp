@@ -25,16 +25,21 @@ constexpr const char* kRegulator = "pilot_regulator";
 }  // namespace
 
 void put_desired_trajectory(Reply& r, const control::DesiredTrajectory& d) {
-  const auto& [height, touchdown_sink_rate, thrust] = d.flare;  // every field of FlareLaw: a new one fails here
+  const auto& [flare, capture, flare_path] = d;  // every field of DesiredTrajectory: a new one fails here
+  const auto& [height, touchdown_sink_rate, thrust] = flare;  // every field of FlareLaw
   add_results(r, {{"flare_height", height},
                   {"flare_thrust", 1.0 + static_cast<int>(thrust)},
                   {"touchdown_sink_rate", touchdown_sink_rate},
-                  {"capture", d.capture ? 1.0 : 0.0}});
-  if (!d.capture) return;
-  const auto& [x, path_height, slope] = *d.capture;  // every field of CapturePath
-  r.x(x);
-  r.y(path_height);
-  r.controls(slope);
+                  {"capture", capture ? 1.0 : 0.0},
+                  {"flare_path_samples", flare_path ? static_cast<double>(flare_path->x.size()) : 0.0}});
+  // x, y, controls: the capture path's samples, then the flare path's (docs/trajopt.md).
+  for (const auto* path : {capture ? &*capture : nullptr, flare_path ? &*flare_path : nullptr}) {
+    if (!path) continue;
+    const auto& [x, path_height, slope] = *path;  // every field of CapturePath
+    r.x().insert(r.x().end(), x.begin(), x.end());
+    r.y().insert(r.y().end(), path_height.begin(), path_height.end());
+    r.controls().insert(r.controls().end(), slope.begin(), slope.end());
+  }
 }
 
 control::DesiredTrajectory desired_trajectory_of(const Reply& r) {
@@ -47,12 +52,28 @@ control::DesiredTrajectory desired_trajectory_of(const Reply& r) {
   d.flare.thrust = static_cast<control::FlareThrust>(static_cast<int>(thrust) - 1);
   const double capture = result(r, "capture");
   if (capture != 0 && capture != 1) throw malformed(r, "capture " + std::to_string(capture) + " is neither 0 nor 1");
-  if (capture == 0) return d;
-  if (r.x().size() < 2 || r.y().size() != r.x().size() || r.controls().size() != r.x().size())
-    throw malformed(r, "the capture path's x, y, controls have " + std::to_string(r.x().size()) + ", " +
-                           std::to_string(r.y().size()) + ", " + std::to_string(r.controls().size()) +
-                           " samples (equal, at least 2)");
-  d.capture = control::CapturePath{r.x(), r.y(), r.controls()};
+  const double flare_samples = result(r, "flare_path_samples");
+  const std::size_t n = r.x().size();
+  if (r.y().size() != n || r.controls().size() != n)
+    throw malformed(r, "the paths' x, y, controls have " + std::to_string(n) + ", " + std::to_string(r.y().size()) +
+                           ", " + std::to_string(r.controls().size()) + " samples (equal)");
+  if (!(flare_samples >= 0) || flare_samples != std::floor(flare_samples) || flare_samples == 1 ||
+      flare_samples > static_cast<double>(n))
+    throw malformed(r, "flare_path_samples " + std::to_string(flare_samples) + " for " + std::to_string(n) +
+                           " samples (0, or 2 up to the samples)");
+  const std::size_t flare_n = static_cast<std::size_t>(flare_samples), capture_n = n - flare_n;
+  if (capture == 1 ? capture_n < 2 : capture_n != 0)
+    throw malformed(r, "the capture path has " + std::to_string(capture_n) + " samples (" +
+                           (capture == 1 ? "at least 2" : "none without a capture") + ")");
+  const auto part = [&](std::size_t from, std::size_t count) {
+    const auto slice = [&](const std::vector<double>& v) {
+      return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(from),
+                                 v.begin() + static_cast<std::ptrdiff_t>(from + count));
+    };
+    return control::CapturePath{slice(r.x()), slice(r.y()), slice(r.controls())};
+  };
+  if (capture == 1) d.capture = part(0, capture_n);
+  if (flare_n > 0) d.flare_path = part(capture_n, flare_n);
   return d;
 }
 

@@ -78,6 +78,21 @@ inline std::string scenario_copy(const std::string& dir, const std::string& name
   return path;
 }
 
+// A copy of a deploy/ scenario in dir with the aircraft path made absolute and `edits` (from, to) applied.
+inline std::string edited_copy(const std::string& name, const std::string& dir, const std::string& as,
+                               const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = read_file(scenario(name));
+  text.replace(text.find("aircraft: ../aircraft/"), 22, "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/");
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error(name + " has no '" + from + "'");
+    text.replace(at, from.size(), to);
+  }
+  const std::string path = dir + "/" + as;
+  std::ofstream(path) << text;
+  return path;
+}
+
 inline std::vector<std::string> lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> out;

@@ -62,14 +62,16 @@ TEST_P(FullDisk, StopsTheRunNamingTheFileWithNoSummary) {
   EXPECT_NE(code, 0) << out;
   EXPECT_NE(out.find("cannot write '" + out_dir + "/"), std::string::npos) << out;
   EXPECT_NE(out.find("No space left on device"), std::string::npos) << out;
-  if (!in_process) EXPECT_NE(out.find("service 'recorder'"), std::string::npos) << out;
+  if (!in_process) {
+    EXPECT_NE(out.find("service 'recorder'"), std::string::npos) << out;
+  }
   EXPECT_FALSE(std::filesystem::exists(out_dir + "/summary.json"));
   EXPECT_FALSE(std::filesystem::exists(out_dir + "/.summary.json.partial"));
   EXPECT_TRUE(none_left(file)) << "a process of the run is left";
 }
 
 INSTANTIATE_TEST_SUITE_P(RunModes, FullDisk, ::testing::Values(true, false),
-                         [](const auto& info) { return info.param ? "InProcess" : "Distributed"; });
+                         [](const auto& mode) { return mode.param ? "InProcess" : "Distributed"; });
 
 // The case: a run killed mid-way into the folder of an earlier (finished) run kept that run's summary.
 TEST(RunFolder, ARunKilledMidWayLeavesNoSummaryNotEvenAnEarlierRunsOne) {

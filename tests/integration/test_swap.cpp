@@ -14,21 +14,6 @@ using namespace harness;
 
 namespace {
 
-// A copy of a deploy/ scenario in dir with the aircraft path made absolute and `edits` (from, to) applied.
-std::string edited_copy(const std::string& name, const std::string& dir, const std::string& as,
-                        const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string text = read_file(scenario(name));
-  text.replace(text.find("aircraft: ../aircraft/"), 22, "aircraft: " + std::string(LANDSIM_SOURCE_DIR) + "/deploy/aircraft/");
-  for (const auto& [from, to] : edits) {
-    const auto at = text.find(from);
-    if (at == std::string::npos) throw std::runtime_error(name + " has no '" + from + "'");
-    text.replace(at, from.size(), to);
-  }
-  const std::string path = dir + "/" + as;
-  std::ofstream(path) << text;
-  return path;
-}
-
 // Runs `file` distributed on a domain of its own with `role` replaced by a landsim-<role> started by hand from
 // `replacement`, and in process from `replacement`; every vehicle's history must be equal.
 void expect_the_flight_follows_the_replacement(const std::string& file, const std::string& replacement,

@@ -230,6 +230,12 @@ void expect_same_trajectory(const landsim::control::DesiredTrajectory& got,
     EXPECT_EQ(got.capture->height, library.capture->height);
     EXPECT_EQ(got.capture->slope, library.capture->slope);
   }
+  ASSERT_EQ(got.flare_path.has_value(), library.flare_path.has_value());
+  if (library.flare_path) {
+    EXPECT_EQ(got.flare_path->x, library.flare_path->x);
+    EXPECT_EQ(got.flare_path->height, library.flare_path->height);
+    EXPECT_EQ(got.flare_path->slope, library.flare_path->slope);
+  }
   EXPECT_TRUE(got == library);
 }
 
@@ -252,6 +258,7 @@ TEST_F(Trajopt, DesiredTrajectoryOverDdsIsTheLibrarysBitForBit) {
   EXPECT_GE(iterations, 3);  // a progress reply per gradient iteration of the capture's solutions
   ASSERT_TRUE(library.capture);
   EXPECT_GT(library.capture->x.size(), 100u);
+  EXPECT_FALSE(library.flare_path);  // demo.yaml's flare is [A]'s exponential (flare_shape's default)
   expect_same_trajectory(landsim::trajopt::desired_trajectory_of(r), library);
 }
 
@@ -295,18 +302,24 @@ TEST_F(Trajopt, DesiredTrajectoryRefusesAVehicleItCannotSolve) {
 }
 
 // On the deck (docs/ship-landing.md) the flare is solved in the nominal air the requester gives — in a run the
-// autopilot's, from the ship's topic — and there is no capture.
+// autopilot's, from the ship's topic — and there is no capture. The autoland flies the pilot's flare path here
+// (`flare_shape: pilot_path`): it arrives with the law, every sample exactly.
 TEST(TrajoptOfARun, DesiredTrajectoryOnTheDeckIsTheLibrarysInTheRequestersAir) {
   const int domain = landsim::dds::reserve_domain();
-  harness::Process service = harness::start({bin("landsim-trajopt"), "--domain", std::to_string(domain), "--scenario",
-                                             harness::scenario("ship_landing.yaml")},
-                                            harness::temp_dir() + "/trajopt.log");
-  const landsim::sim::Scenario s = landsim::sim::load_scenario(harness::scenario("ship_landing.yaml"));
+  const std::string dir = harness::temp_dir();
+  const std::string file = harness::edited_copy(
+      "ship_landing.yaml", dir, "ship_landing.yaml",
+      {{"desired_trajectory: anthropocentric}", "desired_trajectory: anthropocentric, flare_shape: pilot_path}"}});
+  harness::Process service = harness::start({bin("landsim-trajopt"), "--domain", std::to_string(domain), "--scenario", file},
+                                            dir + "/trajopt.log");
+  const landsim::sim::Scenario s = landsim::sim::load_scenario(file);
   landsim::sim::Vehicle v = s.vehicle(2);
-  ASSERT_TRUE(v.anthropocentric && v.lands_on_deck()) << v.name;
+  ASSERT_TRUE(v.anthropocentric && v.lands_on_deck() && v.pilot_flare_path) << v.name;
   landsim::dds::Participant participant(domain, "test-autopilot");
   const auto scenario_air = landsim::trajopt::request_desired_trajectory(participant, 2, v.nominal_wind, 60s);
   EXPECT_FALSE(scenario_air.capture);
+  ASSERT_TRUE(scenario_air.flare_path);
+  EXPECT_GT(scenario_air.flare_path->x.size(), 50u);  // every 0.1 s of his flare
   expect_same_trajectory(scenario_air, landsim::sim::desired_trajectory(s, v));
   // Another ship (2 m/s faster): the requester's air is the one solved in.
   v.nominal_wind.x() -= 2.0;
@@ -330,22 +343,28 @@ TEST(DesiredTrajectoryReply, EveryFieldRoundTripsThroughCdrExactly) {
     return landsim::dds::deserialized<Reply>(bytes.data(), bytes.size());
   };
   for (int thrust = 0; thrust < 4; ++thrust)
-    for (const bool capture : {false, true}) {
+    for (const bool capture : {false, true})
+      for (const bool flare_path : {false, true}) {
       landsim::control::DesiredTrajectory d;
       d.flare = {36.2 + 1.0 / 3.0, std::nextafter(0.6, 1.0), static_cast<landsim::control::FlareThrust>(thrust)};
       if (capture)
         d.capture = landsim::control::CapturePath{{-9256.5, -9256.5 + 1e-9, -7213.0 / 3.0},
                                                   {415.0 / 7.0, std::numeric_limits<double>::denorm_min(), -0.0},
                                                   {-0.0524, 1e-300, std::nextafter(0.0, -1.0)}};
+      if (flare_path)
+        d.flare_path = landsim::control::CapturePath{{0.0, 0.1 / 3.0}, {32.4 + 1e-12, -0.0}, {-0.0524 / 7.0, 0.0}};
       Reply r;
       r.request_id("round-trip");
       landsim::trajopt::put_desired_trajectory(r, d);
       const landsim::control::DesiredTrajectory back = landsim::trajopt::desired_trajectory_of(through_cdr(r));
-      EXPECT_TRUE(back == d) << thrust << capture;
+      EXPECT_TRUE(back == d) << thrust << capture << flare_path;
       if (capture) {
         EXPECT_TRUE(std::signbit(back.capture->height[2]));  // −0 stays −0
       }
-    }
+      if (flare_path) {
+        EXPECT_TRUE(std::signbit(back.flare_path->height[1]));
+      }
+      }
 }
 
 TEST(DesiredTrajectoryReply, AMalformedReplyIsRefusedNamingTheField) {
@@ -360,6 +379,14 @@ TEST(DesiredTrajectoryReply, AMalformedReplyIsRefusedNamingTheField) {
       if (r.result_names()[i].to_string() == name) r.result_values()[i] = v;
     return r;
   };
+  d.flare_path = landsim::control::CapturePath{{0, 2}, {30, 0}, {-0.1, -0.01}};
+  Reply with_flare;
+  with_flare.request_id("dt-7");
+  landsim::trajopt::put_desired_trajectory(with_flare, d);
+  Reply flare_too_long = with_flare, flare_one = with_flare;
+  for (std::size_t i = 0; i < with_flare.result_names().size(); ++i)
+    if (with_flare.result_names()[i].to_string() == "flare_path_samples")
+      flare_too_long.result_values()[i] = 5, flare_one.result_values()[i] = 1;
   Reply no_height = good, short_path = good, unequal = good;
   no_height.result_names()[0] = "height";
   short_path.x().resize(1), short_path.y().resize(1), short_path.controls().resize(1);
@@ -367,8 +394,10 @@ TEST(DesiredTrajectoryReply, AMalformedReplyIsRefusedNamingTheField) {
   const std::vector<std::pair<Reply, std::string>> bad{{no_height, "no result 'flare_height'"},
                                                        {with_result("flare_thrust", 5), "flare_thrust"},
                                                        {with_result("capture", 0.5), "capture"},
-                                                       {short_path, "1, 1, 1 samples"},
-                                                       {unequal, "2, 2, 1 samples"}};
+                                                       {short_path, "the capture path has 1 samples"},
+                                                       {unequal, "2, 2, 1 samples"},
+                                                       {flare_too_long, "flare_path_samples 5"},
+                                                       {flare_one, "flare_path_samples 1"}};
   for (const auto& [r, says] : bad) {
     try {
       landsim::trajopt::desired_trajectory_of(r);

@@ -15,7 +15,7 @@ landsim_unit_test(test_airframe airframe/test_trim.cpp airframe/test_modes.cpp a
                   airframe/test_equations.cpp)
 landsim_unit_test(test_sim sim/test_aircraft_file.cpp sim/test_scenario.cpp sim/test_runner.cpp sim/test_autoland.cpp
                   sim/test_touchdown_evaluation.cpp sim/test_flare_zone.cpp
-                  sim/test_takeover.cpp sim/test_takeover_flare.cpp sim/test_ship_approach.cpp sim/test_deck_landing.cpp
+                  sim/test_takeover.cpp sim/test_takeover_flare.cpp sim/test_glideslope_pilot_turbulence.cpp sim/test_ship_approach.cpp sim/test_deck_landing.cpp
                   sim/test_anthropocentric_capture.cpp sim/test_desired_trajectory.cpp sim/test_output_file.cpp
                   sim/test_checkpoint_files.cpp sim/test_input_limits.cpp sim/test_table.cpp
                   sim/test_campaign_file.cpp sim/test_ils_loading.cpp sim/test_deployment_file.cpp)

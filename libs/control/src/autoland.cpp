@@ -44,7 +44,7 @@ Autoland::Autoland(const AutopilotDesign& design, const AutolandSettings& settin
       pitch_(as_flown(design, settings), trim[kElevator], ny_trim, frame),
       roll_(design.roll, trim[kAileron], frame),
       lateral_(lateral_params(settings), settings.ils),
-      vertical_(design.k_h, settings.ils, settings.flare, settings.capture),
+      vertical_(design.k_h, settings.ils, settings.flare, settings.capture, settings.flare_path),
       trim_rudder_(trim[kRudder]) {}
 
 void Autoland::align(const Controls& flown, Controls& u) {

@@ -7,8 +7,8 @@
 namespace landsim::control {
 
 VerticalGuidance::VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare,
-                                   std::optional<CapturePath> capture)
-    : k_h_(k_h), ils_(ils), flare_(flare), capture_(std::move(capture)),
+                                   std::optional<CapturePath> capture, std::optional<CapturePath> flare_path)
+    : k_h_(k_h), ils_(ils), flare_(flare), capture_(std::move(capture)), flare_path_(std::move(flare_path)),
       mode_(capture_ ? VerticalMode::kCapture : VerticalMode::kGlideslope) {}
 
 double flare_throttle(const FlareLaw& law, double start, double gear_height, double flare_height, double climb_rate,
@@ -38,6 +38,7 @@ double VerticalGuidance::climb_rate_command(const VerticalInput& in) {
     mode_ = VerticalMode::kFlare;
     flare_start_ = in.t;
     h_f_ = in.gear_height;
+    x_f_ = in.x;
     const double sink = std::max(-in.climb_rate, flare_.touchdown_sink_rate + 0.5);
     h_c_ = flare_.touchdown_sink_rate * h_f_ / (sink - flare_.touchdown_sink_rate);
     tau_ = (h_f_ + h_c_) / sink;
@@ -46,6 +47,11 @@ double VerticalGuidance::climb_rate_command(const VerticalInput& in) {
     const double range = ils_.glideslope_x - in.x;
     const double height_error = -range * std::tan(in.ils.glideslope);
     return -in.ground_speed * std::tan(ils_.glideslope_angle) + k_h_ * height_error;
+  }
+  if (flare_path_) {  // SPEC §13: the pilot's own flare, in the capture path's form
+    const CapturePath::Point p = flare_path_->at(in.x - x_f_);
+    command_rate_ = p.curvature * in.ground_speed * in.ground_speed;
+    return p.slope * in.ground_speed + k_h_ * (p.height - in.gear_height);
   }
   const double s = (in.t - *flare_start_) / tau_;
   const double h_cmd = (h_f_ + h_c_) * std::exp(-s) - h_c_;

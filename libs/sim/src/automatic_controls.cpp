@@ -59,6 +59,7 @@ AutolandPlan autoland_plan(const Scenario& s, const Vehicle& v, const StartOfFli
     if (!desired) throw std::invalid_argument(v.name + ": an anthropocentric autoland needs its desired trajectory solved");
     const control::DesiredTrajectory d = desired(v);
     p.settings.flare = d.flare;
+    p.settings.flare_path = d.flare_path;
     if (!v.lands_on_deck()) p.settings.capture = d.capture;
   }
   p.settings.on_localizer = v.lands_on_deck();

@@ -13,9 +13,17 @@ namespace landsim::sim {
 
 PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v) {
   if (!v.pilot) throw std::invalid_argument(v.name + ": the anthropocentric trajectory needs the vehicle's 'pilot'");
-  const FlareTrialSetup setup = nominal_landing(s, v, s.tolerances);
+  FlareTrialSetup setup = nominal_landing(s, v, s.tolerances);
+  setup.scenario.output_every = 1;  // every frame to the path's sampling
   const auto& law = v.pilot->flare_law;
-  const pilot::FlareTrial t = fly_flare_trial(setup, law.height, law.thrust, v.pilot->flare.gain);
+  std::vector<Sample> flare;  // from the first frame below his flare height to the touchdown
+  Sample last;
+  long frame = 0;
+  const pilot::FlareTrial t = fly_flare_trial(setup, law.height, law.thrust, v.pilot->flare.gain, [&](const Sample& x) {
+    if ((!flare.empty() || x.gear_height < law.height) && frame++ % kFlarePathFrames == 0) flare.push_back(x);
+    last = x;
+  });
+  if (!flare.empty() && last.x[kXg] > flare.back().x[kXg]) flare.push_back(last);  // the touchdown frame
   if (!t.touched_down)
     throw std::runtime_error(v.name + ": the pilot's own flare from " + std::to_string(law.height) +
                              " m does not end in a touchdown");
@@ -24,6 +32,17 @@ PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v) {
   f.law.touchdown_sink_rate = t.sink_rate;
   f.touchdown_sink = t.sink_rate;
   f.touchdown_past_threshold = t.past_threshold;
+  if (flare.size() < 3) throw std::runtime_error(v.name + ": the pilot's own flare is too short to follow");
+  control::CapturePath& p = f.path;
+  for (const Sample& x : flare) {
+    p.x.push_back(x.x[kXg] - flare.front().x[kXg]);
+    p.height.push_back(x.gear_height);
+  }
+  const std::size_t n = p.x.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? k : k + 1;
+    p.slope.push_back((p.height[b] - p.height[a]) / (p.x[b] - p.x[a]));
+  }
   return f;
 }
 
@@ -97,7 +116,9 @@ DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const 
     throw std::invalid_argument(v.name + ": its autoland flies no desired trajectory of the pilot's (not "
                                 "'desired_trajectory: anthropocentric', SPEC §13)");
   DesiredTrajectory d;
-  d.flare = anthropocentric_flare(s, v).law;
+  const PilotFlare flare = anthropocentric_flare(s, v);
+  d.flare = flare.law;
+  if (v.pilot_flare_path) d.flare_path = flare.path;
   if (!v.lands_on_deck()) d.capture = v.pilot_capture ? *v.pilot_capture : anthropocentric_capture(s, v, progress).path;
   return d;
 }

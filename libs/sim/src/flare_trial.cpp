@@ -36,7 +36,7 @@ FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const Touch
 }
 
 pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_height, control::FlareThrust law,
-                                  double k_y) {
+                                  double k_y, const SampleSink& on_sample) {
   Scenario s = setup.scenario;
   s.vehicles.resize(1);
   Vehicle& v = s.vehicles.front();
@@ -57,7 +57,7 @@ pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_hei
   v.initial_state[kZg] = 0.0;
   s.end_time = 120.0;
   s.stop_at_touchdown = true;
-  const VehicleResult r = run_in_process(s, [](const Sample&) {}).vehicles.front();
+  const VehicleResult r = run_in_process(s, [&](const Sample& x) { if (on_sample) on_sample(x); }).vehicles.front();
   pilot::FlareTrial trial;
   trial.sink_rate = -r.last.climb_rate;
   trial.past_threshold = r.last.x[kXg] - setup.tolerances.threshold_x;

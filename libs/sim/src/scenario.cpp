@@ -463,6 +463,9 @@ Scenario read_scenario(Fields root) {
       Fields a = f.child("autoland");
       v.anthropocentric = a.choice("desired_trajectory", {"conventional", "anthropocentric"}, "conventional") ==
                           "anthropocentric";
+      v.pilot_flare_path = a.choice("flare_shape", {"exponential", "pilot_path"}, "exponential") == "pilot_path";
+      if (v.pilot_flare_path && !v.anthropocentric)
+        throw a.error("flare_shape", "'pilot_path' is the anthropocentric autoland's: give 'desired_trajectory: anthropocentric'");
       for (const char* key : {"flare_height", "flare_thrust"})
         if (v.anthropocentric && a.has(key))
           throw a.error(key, "the anthropocentric autoland flies the pilot's flare: give it in 'pilot'");

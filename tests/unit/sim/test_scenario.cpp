@@ -153,7 +153,7 @@ TEST(Scenario, ADeckLandingNeedsTheDeckAtHeightZero) {
 }
 
 TEST(Scenario, APilotOnTheShipApproachNeedsAnAutolandToTakeOverFrom) {
-  std::string text = edited(ship_landing(), "    autoland: *anthropocentric\n    pilot: *pilot\n    takeover: {height: 27.2 m}",
+  std::string text = edited(ship_landing(), "    autoland: *anthropocentric\n    pilot: *pilot\n    takeover: {height: 26.2 m}",
                             "    pilot: *pilot");
   expect_refused(text, "vehicles[2].pilot", "give an 'autoland'");
 }

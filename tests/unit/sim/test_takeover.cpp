@@ -70,3 +70,45 @@ TEST(Takeover, TheAnthropocentricAutolandLeavesTheSmallerTransientsAndLandsAfter
   for (const char* p : {"pilot's flare height", "autoland's flare start", "flare 10 m", "flare 5 m"})
     EXPECT_LT(by["anthropocentric"][p].max_elevator_difference, by["conventional"][p].max_elevator_difference) << p;
 }
+
+// Issue 17, `flare_shape: pilot_path`: the anthropocentric autoland flying the pilot's flare path instead of [A]'s
+// exponential through his H_opt and touchdown sink. A takeover in the flare then departs from the automatic
+// landing by a fraction of the elevator and height (docs/pilot-landing.md "The flare along the pilot's path"); its
+// own touchdown is harder than his (the Vy loop lags the path's round-out), asserted still within the tolerances.
+TEST(Takeover, AlongThePilotsFlarePathATakeoverInTheFlareDepartsLessThanFromTheExponential) {
+  sim::Scenario s = study_scenario();
+  s.vehicles.resize(1);  // the anthropocentric vehicle, once with each flare shape
+  s.vehicles.push_back(s.vehicles.front());
+  s.vehicles[1].name = "pilot's path";
+  s.vehicles[1].id = 2;
+  s.vehicles[1].pilot_flare_path = true;
+  const std::vector<sim::TakeoverPoint> all = sim::standard_takeover_points(32.4);
+  std::vector<sim::TakeoverPoint> flare;
+  for (const auto& p : all)
+    if (p.name == "pilot's flare height" || p.name == "flare 10 m" || p.name == "flare 5 m") flare.push_back(p);
+  ASSERT_EQ(flare.size(), 3u);
+  std::map<std::string, std::map<std::string, sim::TakeoverOutcome>> by;
+  for (const auto& o : sim::takeover_study(s, flare)) {
+    by[o.variant][o.point] = o;
+    std::printf("%-16s %-22s max ΔδB %.3f deg  max Δh %.2f m  touchdown %.0f m, %.2f m/s\n", o.variant.c_str(),
+                o.point.c_str(), o.max_elevator_difference / units::kDeg, o.max_height_difference,
+                o.touchdown.past_threshold, o.touchdown.sink_rate);
+  }
+  for (const auto& p : flare) {
+    const auto& path = by["pilot's path"][p.name];
+    const auto& exponential = by["anthropocentric"][p.name];
+    ASSERT_TRUE(path.took_over && path.end == sim::EndReason::kTouchdown) << p.name;
+    EXPECT_TRUE(path.touchdown.within_tolerances()) << p.name;
+    EXPECT_LT(path.max_elevator_difference, 0.5 * exponential.max_elevator_difference) << p.name;
+    EXPECT_LT(path.max_height_difference, 0.5 * exponential.max_height_difference) << p.name;
+  }
+  // The automatic landings themselves, without a takeover.
+  s.end_time = 300;
+  const sim::RunResult r = sim::run_in_process(s, [](const sim::Sample&) {}, sim::desired_trajectory_solver(s));
+  for (const auto& v : r.vehicles) {
+    const sim::TouchdownReport t = sim::evaluate_touchdown(v.landing, s.tolerances);
+    std::printf("%-16s automatic: %.0f m past the threshold, %.2f m/s\n", s.vehicle(v.vehicle).name.c_str(),
+                t.past_threshold, t.sink_rate);
+    EXPECT_TRUE(t.within_tolerances()) << s.vehicle(v.vehicle).name;
+  }
+}

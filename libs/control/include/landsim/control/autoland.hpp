@@ -30,6 +30,9 @@ struct AutolandSettings {
   double k_sideslip = kTurnCoordination;  // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
   FlareLaw flare;
   std::optional<CapturePath> capture;  // the pilot's glideslope capture; none: from the beam (conventional)
+  // The pilot's flare (SPEC §13): the main gear's height over the distance flown from the flare start (x from 0);
+  // none: [A]'s exponential from flare.height to flare.touchdown_sink_rate (conventional).
+  std::optional<CapturePath> flare_path;
   nav::IlsGeometry ils;
   bool on_localizer = false;     // started on the course: localizer capture from the first step (the deck landing)
   // Issue 17: the altitude hold with the design's height integral (no offset for a load-factor reference error);

@@ -8,6 +8,8 @@
 //   flare, from the gear height H_f at t_f: H_cmd(t) = (H_f + H_c) e^{−(t − t_f)/τ} − H_c, with τ = (H_f + H_c)/|Vy_f|
 //   (the profile starts tangent to the path flown) and H_c = v_td H_f / (|Vy_f| − v_td) (it reaches the ground at the
 //   sink rate v_td); Vy_cmd = dH_cmd/dt + k_H (H_cmd − H).
+//   flare along a given path (SPEC §13: the pilot's own flare, over the distance s = Xg − Xg_f flown from its start):
+//   Vy_cmd = (dH_path/ds)·Ẋg + k_H (H_path(s) − H), the path held at its end.
 #include <optional>
 
 #include "landsim/control/capture_path.hpp"
@@ -45,8 +47,10 @@ struct VerticalInput {
 
 class VerticalGuidance {
  public:
-  // With a capture path, the guidance starts on it (kCapture) and goes to the glideslope at its end.
-  VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare, std::optional<CapturePath> capture = std::nullopt);
+  // With a capture path, the guidance starts on it (kCapture) and goes to the glideslope at its end; with a flare
+  // path, the flare follows it from where the gear reaches flare.height.
+  VerticalGuidance(double k_h, nav::IlsGeometry ils, FlareLaw flare, std::optional<CapturePath> capture = std::nullopt,
+                   std::optional<CapturePath> flare_path = std::nullopt);
   // The climb-rate command for the Vy loop; switches to the flare when the gear height reaches the flare height.
   double climb_rate_command(const VerticalInput& in);
   // The rate of the last command's profile part (d²H_cmd/dt² on the capture path and in the flare, 0 on the
@@ -61,9 +65,10 @@ class VerticalGuidance {
   nav::IlsGeometry ils_;
   FlareLaw flare_;
   std::optional<CapturePath> capture_;
+  std::optional<CapturePath> flare_path_;
   VerticalMode mode_ = VerticalMode::kGlideslope;
   std::optional<double> flare_start_;
-  double tau_ = 0, h_c_ = 0, h_f_ = 0, command_rate_ = 0;
+  double tau_ = 0, h_c_ = 0, h_f_ = 0, x_f_ = 0, command_rate_ = 0;
 };
 
 }  // namespace landsim::control

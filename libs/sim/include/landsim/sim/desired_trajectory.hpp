@@ -23,10 +23,15 @@ struct PilotFlare {
   control::FlareLaw law;       // the autoland's flare: H_opt, his thrust law, his touchdown sink rate
   double touchdown_sink = 0;   // m/s, of his nominal flare
   double touchdown_past_threshold = 0;  // m
+  // His flare's path (SPEC §13): the main gear's height over the distance from where it came below H_opt, every
+  // kFlarePathFrames frames to the touchdown, the slope dH/dXg by central differences (one-sided at the ends).
+  control::CapturePath path;
 };
 
+inline constexpr int kFlarePathFrames = 10;
+
 // Flies the vehicle's pilot (his settings, the vehicle's configuration, still air) from the glideslope through his
-// flare to touchdown and reads off the flare the autoland is to fly. Throws std::invalid_argument without a pilot,
+// flare to touchdown and reads off the flare the autoland is to fly: his law and his path. Throws std::invalid_argument without a pilot,
 // std::runtime_error if his flare does not end in a touchdown.
 PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v);
 
@@ -63,7 +68,7 @@ PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v, const 
 using control::DesiredTrajectory;
 
 // What an anthropocentric vehicle's autoland flies, solved once per run (issue 11; docs/trajopt.md): the pilot's flare
-// (anthropocentric_flare's law) and, on a runway, his capture — the vehicle's pilot_capture when given, else
+// (anthropocentric_flare's law, and its path with `flare_shape: pilot_path`) and, on a runway, his capture — the vehicle's pilot_capture when given, else
 // anthropocentric_capture's path; on the deck none (the capture from the beam). The vehicle's nominal_wind is the air
 // of the nominal landing (deck_landing.hpp): landsim-trajopt replaces it by the one the requester measured.
 // Throws std::invalid_argument when the vehicle is not `desired_trajectory: anthropocentric`, and what

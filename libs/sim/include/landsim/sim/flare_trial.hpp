@@ -4,6 +4,7 @@
 // the trial function the flare-zone search of libs/pilot calls (docs/pilot-landing.md).
 #include "landsim/core/units.hpp"
 #include "landsim/pilot/flare_zone.hpp"
+#include "landsim/sim/runner.hpp"
 #include "landsim/sim/scenario.hpp"
 #include "landsim/sim/touchdown_tolerances.hpp"
 
@@ -27,9 +28,10 @@ TouchdownTolerances flare_zone_tolerances();
 // on the deck, in the deck's axes (inertial), the still air moving over it (deck_landing.hpp's nominal_air).
 FlareTrialSetup nominal_landing(const Scenario& s, const Vehicle& v, const TouchdownTolerances& tolerances);
 
-// Throws std::invalid_argument if vehicle 1 has no pilot.
+// Throws std::invalid_argument if vehicle 1 has no pilot. The frames the runner records go to
+// on_sample, when given (every output_every-th: the scenario's).
 pilot::FlareTrial fly_flare_trial(const FlareTrialSetup& setup, double flare_height, control::FlareThrust law,
-                                  double k_y);
+                                  double k_y, const SampleSink& on_sample = {});
 pilot::FlareTrialFunction flare_trials(const FlareTrialSetup& setup);
 
 }  // namespace landsim::sim

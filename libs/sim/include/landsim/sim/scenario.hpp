@@ -49,6 +49,7 @@ struct Vehicle {
   std::optional<control::AutolandSettings> autoland;  // or the automatic landing (SPEC §5–§7)
   std::optional<ShipApproach> ship_approach;           // or onto the moving ship's line (SPEC §14)
   bool anthropocentric = false;  // the autoland flies the pilot's desired trajectory (SPEC §13, desired_trajectory)
+  bool pilot_flare_path = false;  // … its flare along his own flare's path, not [A]'s exponential (flare_shape)
   // The pilot's glideslope capture when solved before the run (anthropocentric_capture; the takeover study flies one
   // vehicle many times); none: the ControlSource solves it.
   std::optional<control::CapturePath> pilot_capture;
