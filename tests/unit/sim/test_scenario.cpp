@@ -158,6 +158,21 @@ TEST(Scenario, APilotOnTheShipApproachNeedsAnAutolandToTakeOverFrom) {
   expect_refused(text, "vehicles[2].pilot", "give an 'autoland'");
 }
 
+// Issue 17: the flare along the pilot's own path is the anthropocentric autoland's (docs/pilot-landing.md).
+TEST(Scenario, TheFlareShapeOfThePilotsPathNeedsTheAnthropocentricAutoland) {
+  expect_refused(edited(ship_landing(), "flare_height: 15 m, flare_thrust: R2}",
+                        "flare_height: 15 m, flare_thrust: R2, flare_shape: pilot_path}"),
+                 "vehicles[0].autoland.flare_shape", "the anthropocentric autoland's");
+  expect_refused(edited(ship_landing(), "desired_trajectory: anthropocentric}",
+                        "desired_trajectory: anthropocentric, flare_shape: spline}"),
+                 "vehicles[1].autoland.flare_shape", "not one of");
+  const sim::Scenario s = sim::load_scenario(write_temp(
+      "scenario.yaml", edited(ship_landing(), "desired_trajectory: anthropocentric}",
+                              "desired_trajectory: anthropocentric, flare_shape: pilot_path}")));
+  EXPECT_FALSE(s.vehicle(1).pilot_flare_path);
+  EXPECT_TRUE(s.vehicle(2).pilot_flare_path);
+}
+
 TEST(Scenario, ADeckLandingNeedsTheDecksOwnTolerances) {
   std::string text = ship_landing();
   text.erase(text.find("tolerances: {"), text.find("end: {") - text.find("tolerances: {"));
