@@ -137,6 +137,11 @@ void validate(const CaptureProblem& p, const Eigen::VectorXd& theta) {
     throw std::invalid_argument("CaptureProblem: θ's terminal time must be positive and finite");
 }
 
+const CaptureProblem& validated(const CaptureProblem& p, const Eigen::VectorXd& theta) {
+  validate(p, theta);
+  return p;
+}
+
 }  // namespace
 
 Eigen::VectorXd CaptureProblem::constant(const Controls& u) const {
@@ -184,86 +189,114 @@ CaptureProblem glideslope_capture(const airframe::Aircraft& aircraft, const airf
   return p;
 }
 
-CaptureEvaluation evaluate_capture(const CaptureProblem& p, const Eigen::VectorXd& theta, bool gradient) {
-  validate(p, theta);
-  const IntegrationTolerances& tol = p.tolerances;
-  Context context(p, theta);
-  const double tf = context.grid.tf;
-  Cvodes s;
-  N_Vector y = s.vector(kStateSize);
-  view(y) = p.x0;
-  configure_forward(s, context, y, tol, tf);
-  N_Vector q = s.vector(1);
-  check(CVodeQuadInit(s.mem, running_cost, q), "CVodeQuadInit");
-  check(CVodeQuadSStolerances(s.mem, tol.relative, tol.cost_absolute), "CVodeQuadSStolerances");
-  check(CVodeSetQuadErrCon(s.mem, SUNTRUE), "CVodeSetQuadErrCon");
-
-  sunrealtype t = 0;
-  if (gradient) {
-    check(CVodeAdjInit(s.mem, tol.checkpoint_steps, CV_HERMITE), "CVodeAdjInit");
-    int checkpoints = 0;
-    check(CVodeF(s.mem, tf, y, &t, CV_NORMAL, &checkpoints), "CVodeF");
-  } else {
-    check(CVode(s.mem, tf, y, &t, CV_NORMAL), "CVode");
+// The CVODES integration of one θ: the forward pass in the constructor (with the adjoint memory when the gradient
+// may be asked), the backward pass on demand.
+struct detail::CaptureSession {
+  CaptureSession(const CaptureProblem& problem, Eigen::VectorXd th, bool checkpoints)
+      : p(problem), theta(std::move(th)), context(validated(problem, theta), theta) {
+    const IntegrationTolerances& tol = p.tolerances;
+    const double tf = context.grid.tf;
+    y = s.vector(kStateSize);
+    view(y) = p.x0;
+    configure_forward(s, context, y, tol, tf);
+    N_Vector q = s.vector(1);
+    check(CVodeQuadInit(s.mem, running_cost, q), "CVodeQuadInit");
+    check(CVodeQuadSStolerances(s.mem, tol.relative, tol.cost_absolute), "CVodeQuadSStolerances");
+    check(CVodeSetQuadErrCon(s.mem, SUNTRUE), "CVodeSetQuadErrCon");
+    sunrealtype t = 0;
+    if (checkpoints) {
+      check(CVodeAdjInit(s.mem, tol.checkpoint_steps, CV_HERMITE), "CVodeAdjInit");
+      int count = 0;
+      check(CVodeF(s.mem, tf, y, &t, CV_NORMAL, &count), "CVodeF");
+    } else {
+      check(CVode(s.mem, tf, y, &t, CV_NORMAL), "CVode");
+    }
+    check(CVodeGetQuad(s.mem, &t, q), "CVodeGetQuad");
+    e.xf = state_of(y);
+    if (!e.xf.allFinite()) throw std::runtime_error("capture: x(tf) is not finite");
+    e.terminal_cost = p.criterion.terminal(e.xf);
+    e.running_cost = NV_Ith_S(q, 0);
+    e.cost = e.terminal_cost + e.running_cost;
+    e.psi = Criterion::constraints(e.xf);
   }
-  check(CVodeGetQuad(s.mem, &t, q), "CVodeGetQuad");
-
-  CaptureEvaluation e;
-  e.xf = state_of(y);
-  if (!e.xf.allFinite()) throw std::runtime_error("capture: x(tf) is not finite");
-  e.terminal_cost = p.criterion.terminal(e.xf);
-  e.running_cost = NV_Ith_S(q, 0);
-  e.cost = e.terminal_cost + e.running_cost;
-  e.psi = Criterion::constraints(e.xf);
-  if (!gradient) return e;
 
   // Backward: p(tf) = (∂Φ/∂x)ᵀ, R(tf) = the unit columns of the Ψ states ([A] (7) without ν).
-  int which = 0;
-  check(CVodeCreateB(s.mem, CV_ADAMS, &which), "CVodeCreateB");
-  N_Vector yb = s.vector(kStateSize * (1 + kConstraintSize));
-  auto b = view(yb);
-  b.head<kStateSize>() = p.criterion.terminal_gradient(e.xf);
-  for (int i = 0; i < kConstraintSize; ++i) b[kStateSize * (1 + i) + kConstrainedStates[i]] = 1.0;
-  check(CVodeInitB(s.mem, which, adjoint_rhs, tf, yb), "CVodeInitB");
-  check(CVodeSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeSStolerancesB");
-  check(CVodeSetUserDataB(s.mem, which, &context), "CVodeSetUserDataB");
-  check(CVodeSetNonlinearSolverB(s.mem, which, s.fixed_point(yb)), "CVodeSetNonlinearSolverB");
-  check(CVodeSetMaxNumStepsB(s.mem, which, tol.max_steps), "CVodeSetMaxNumStepsB");
-  const bool free_tf = p.bounds.free_terminal_time;
-  N_Vector qb = s.vector(2 * kMomentWidth + (free_tf ? kTimeWidth : 0));
-  check(CVodeQuadInitB(s.mem, which, gradient_moments, qb), "CVodeQuadInitB");
-  check(CVodeQuadSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeQuadSStolerancesB");
-  check(CVodeSetQuadErrConB(s.mem, which, SUNFALSE), "CVodeSetQuadErrConB");  // the steps of p and R
-  // The moments at each node, from tf down to 0 (CVODES's interpolation between its steps); interval k's
-  // contributions to nodes k and k+1: φ_k = (t_{k+1} − t)/Δ, φ_{k+1} = (t − t_k)/Δ.
-  const ControlGrid& grid = context.grid;
-  const Eigen::Index np = theta.size();  // the nodes' 4(N+1), and tf when free
-  Eigen::VectorXd g = Eigen::VectorXd::Zero((1 + kConstraintSize) * np);
-  Eigen::VectorXd after = Eigen::VectorXd::Zero(view(qb).size());  // the moments from t_{k+1} to tf
-  for (int k = grid.intervals - 1; k >= 0; --k) {
-    const double tk = grid.spacing() * k, tk1 = k + 1 == grid.intervals ? tf : grid.spacing() * (k + 1);
-    check(CVodeB(s.mem, tk, CV_NORMAL), "CVodeB");
-    check(CVodeGetQuadB(s.mem, which, &t, qb), "CVodeGetQuadB");
-    const Eigen::VectorXd here = view(qb);
-    const Eigen::VectorXd m0 = here.head<kMomentWidth>() - after.head<kMomentWidth>();  // ∫h over the interval, ∫t·h:
-    const Eigen::VectorXd m1 = here.segment<kMomentWidth>(kMomentWidth) - after.segment<kMomentWidth>(kMomentWidth);
-    const Eigen::VectorXd left = (tk1 * m0 - m1) / (tk1 - tk), right = (m1 - tk * m0) / (tk1 - tk);
-    for (int c = 0; c <= kConstraintSize; ++c) {  // c = 0: J; c = i + 1: Ψ_i
-      g.segment<kControlSize>(c * np + kControlSize * k) += left.segment<kControlSize>(kControlSize * c);
-      g.segment<kControlSize>(c * np + kControlSize * (k + 1)) += right.segment<kControlSize>(kControlSize * c);
+  void backward() {
+    const IntegrationTolerances& tol = p.tolerances;
+    const double tf = context.grid.tf;
+    sunrealtype t = 0;
+    int which = 0;
+    check(CVodeCreateB(s.mem, CV_ADAMS, &which), "CVodeCreateB");
+    N_Vector yb = s.vector(kStateSize * (1 + kConstraintSize));
+    auto b = view(yb);
+    b.head<kStateSize>() = p.criterion.terminal_gradient(e.xf);
+    for (int i = 0; i < kConstraintSize; ++i) b[kStateSize * (1 + i) + kConstrainedStates[i]] = 1.0;
+    check(CVodeInitB(s.mem, which, adjoint_rhs, tf, yb), "CVodeInitB");
+    check(CVodeSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeSStolerancesB");
+    check(CVodeSetUserDataB(s.mem, which, &context), "CVodeSetUserDataB");
+    check(CVodeSetNonlinearSolverB(s.mem, which, s.fixed_point(yb)), "CVodeSetNonlinearSolverB");
+    check(CVodeSetMaxNumStepsB(s.mem, which, tol.max_steps), "CVodeSetMaxNumStepsB");
+    const bool free_tf = p.bounds.free_terminal_time;
+    N_Vector qb = s.vector(2 * kMomentWidth + (free_tf ? kTimeWidth : 0));
+    check(CVodeQuadInitB(s.mem, which, gradient_moments, qb), "CVodeQuadInitB");
+    check(CVodeQuadSStolerancesB(s.mem, which, tol.adjoint_relative, tol.adjoint_absolute), "CVodeQuadSStolerancesB");
+    check(CVodeSetQuadErrConB(s.mem, which, SUNFALSE), "CVodeSetQuadErrConB");  // the steps of p and R
+    // The moments at each node, from tf down to 0 (CVODES's interpolation between its steps); interval k's
+    // contributions to nodes k and k+1: φ_k = (t_{k+1} − t)/Δ, φ_{k+1} = (t − t_k)/Δ.
+    const ControlGrid& grid = context.grid;
+    const Eigen::Index np = theta.size();  // the nodes' 4(N+1), and tf when free
+    Eigen::VectorXd g = Eigen::VectorXd::Zero((1 + kConstraintSize) * np);
+    Eigen::VectorXd after = Eigen::VectorXd::Zero(view(qb).size());  // the moments from t_{k+1} to tf
+    for (int k = grid.intervals - 1; k >= 0; --k) {
+      const double tk = grid.spacing() * k, tk1 = k + 1 == grid.intervals ? tf : grid.spacing() * (k + 1);
+      check(CVodeB(s.mem, tk, CV_NORMAL), "CVodeB");
+      check(CVodeGetQuadB(s.mem, which, &t, qb), "CVodeGetQuadB");
+      const Eigen::VectorXd here = view(qb);
+      const Eigen::VectorXd m0 = here.head<kMomentWidth>() - after.head<kMomentWidth>();  // ∫h over the interval, ∫t·h:
+      const Eigen::VectorXd m1 = here.segment<kMomentWidth>(kMomentWidth) - after.segment<kMomentWidth>(kMomentWidth);
+      const Eigen::VectorXd left = (tk1 * m0 - m1) / (tk1 - tk), right = (m1 - tk * m0) / (tk1 - tk);
+      for (int c = 0; c <= kConstraintSize; ++c) {  // c = 0: J; c = i + 1: Ψ_i
+        g.segment<kControlSize>(c * np + kControlSize * k) += left.segment<kControlSize>(kControlSize * c);
+        g.segment<kControlSize>(c * np + kControlSize * (k + 1)) += right.segment<kControlSize>(kControlSize * c);
+      }
+      after = here;
     }
-    after = here;
-  }
-  check(CVodeGetB(s.mem, which, &t, yb), "CVodeGetB");  // p(0)
-  if (free_tf)
-    for (int c = 0; c <= kConstraintSize; ++c) g[c * np + np - 1] = after[2 * kMomentWidth + c] / tf;
+    check(CVodeGetB(s.mem, which, &t, yb), "CVodeGetB");  // p(0)
+    if (free_tf)
+      for (int c = 0; c <= kConstraintSize; ++c) g[c * np + np - 1] = after[2 * kMomentWidth + c] / tf;
 
-  e.has_gradient = true;
-  e.adjoint_initial = view(yb).head<kStateSize>();
-  e.cost_gradient = g.head(np);
-  e.constraint_jacobian.resize(kConstraintSize, np);
-  for (int i = 0; i < kConstraintSize; ++i) e.constraint_jacobian.row(i) = g.segment((i + 1) * np, np).transpose();
-  return e;
+    e.has_gradient = true;
+    e.adjoint_initial = view(yb).head<kStateSize>();
+    e.cost_gradient = g.head(np);
+    e.constraint_jacobian.resize(kConstraintSize, np);
+    for (int i = 0; i < kConstraintSize; ++i) e.constraint_jacobian.row(i) = g.segment((i + 1) * np, np).transpose();
+  }
+
+  const CaptureProblem& p;
+  const Eigen::VectorXd theta;
+  Context context;  // refers to theta
+  Cvodes s;
+  N_Vector y = nullptr;
+  CaptureEvaluation e;
+};
+
+CaptureForwardPass::CaptureForwardPass(const CaptureProblem& problem, Eigen::VectorXd theta)
+    : session_(std::make_unique<detail::CaptureSession>(problem, std::move(theta), true)) {}
+CaptureForwardPass::~CaptureForwardPass() = default;
+CaptureForwardPass::CaptureForwardPass(CaptureForwardPass&&) noexcept = default;
+CaptureForwardPass& CaptureForwardPass::operator=(CaptureForwardPass&&) noexcept = default;
+
+const CaptureEvaluation& CaptureForwardPass::evaluation() const { return session_->e; }
+
+const CaptureEvaluation& CaptureForwardPass::with_gradient() {
+  if (!session_->e.has_gradient) session_->backward();
+  return session_->e;
+}
+
+CaptureEvaluation evaluate_capture(const CaptureProblem& p, const Eigen::VectorXd& theta, bool gradient) {
+  detail::CaptureSession session(p, theta, gradient);
+  if (gradient) session.backward();
+  return std::move(session.e);
 }
 
 std::vector<CaptureSample> simulate_capture(const CaptureProblem& p, const Eigen::VectorXd& theta, int samples) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -203,7 +204,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     rec.scale = s;
 
     double alpha = 1.0;
-    bool accepted = false;
+    std::optional<CaptureForwardPass> accepted;  // the trial taken, its checkpoints kept for its gradient
     const Eigen::VectorXd theta_before = r.theta;
     const auto acceptable = [&](const CaptureEvaluation& et, double a) {
       return merit(et) <= m0 + 1e-4 * a * std::min(slope, 0.0);
@@ -212,19 +213,20 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
       const Eigen::VectorXd trial = project(r.theta + alpha * delta);
       ++r.evaluations;
       try {
-        const CaptureEvaluation et = evaluate_capture(problem, trial, false);
-        if (acceptable(et, alpha)) {
-          accepted = true;
+        CaptureForwardPass pass(problem, trial);
+        if (acceptable(pass.evaluation(), alpha)) {
+          accepted = std::move(pass);
           r.theta = trial;
           break;
         }
         if (bt == 0 && bfgs && o.second_order_correction) {
           // A full step that the penalty refuses for Ψ's curvature (the Maratos effect): restore Ψ at the trial
           // point with this point's G before backtracking (Nocedal & Wright, Numerical Optimization §15.6).
-          const Eigen::VectorXd corrected = project(trial + restoration(G, restore_metric, et.psi).step);
+          const Eigen::VectorXd corrected = project(trial + restoration(G, restore_metric, pass.evaluation().psi).step);
           ++r.evaluations;
-          if (acceptable(evaluate_capture(problem, corrected, false), 1.0)) {
-            accepted = true;
+          CaptureForwardPass corrected_pass(problem, corrected);
+          if (acceptable(corrected_pass.evaluation(), 1.0)) {
+            accepted = std::move(corrected_pass);
             r.theta = corrected;
             ++r.corrections;
             break;
@@ -246,8 +248,7 @@ GradientResult minimize_capture(const CaptureProblem& problem, const Eigen::Vect
     }
     record(rec);
     previous_cost = e.cost;
-    CaptureEvaluation next = evaluate_capture(problem, r.theta, true);
-    ++r.evaluations;
+    CaptureEvaluation next = accepted->with_gradient();  // its backward pass only: the forward pass is the trial's
     if (bfgs) {
       // Inverse BFGS on the gradient of the Lagrangian J + νᵀΨ (ν of this step); skipped without curvature.
       const Eigen::VectorXd d = r.theta - theta_before;

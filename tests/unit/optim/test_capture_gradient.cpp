@@ -105,3 +105,26 @@ TEST(CaptureGradient, RejectsCrossedBoundsAndANonPositiveFreeTerminalTime) {
 }
 
 }  // namespace
+
+// Issue 17: a forward pass that keeps its checkpoints (the gradient method's trial points) gives evaluate_capture's
+// figures bit for bit, without the gradient and then with it (its backward pass alone, once).
+TEST(CaptureGradient, AKeptForwardPassGivesTheSameFiguresBitForBit) {
+  for (const bool free_tf : {false, true}) {
+    CaptureProblem p = optim_test::h1_problem(25.0, 4);
+    p.bounds.free_terminal_time = free_tf;
+    const Eigen::VectorXd theta = manoeuvring_controls(p);
+    const CaptureEvaluation plain = evaluate_capture(p, theta, false), full = evaluate_capture(p, theta, true);
+    CaptureForwardPass pass(p, theta);
+    EXPECT_FALSE(pass.evaluation().has_gradient);
+    EXPECT_EQ(pass.evaluation().cost, plain.cost) << free_tf;
+    EXPECT_TRUE(pass.evaluation().psi == plain.psi) << free_tf;
+    EXPECT_TRUE(pass.evaluation().xf == plain.xf) << free_tf;
+    const CaptureEvaluation& e = pass.with_gradient();
+    ASSERT_TRUE(e.has_gradient);
+    EXPECT_EQ(e.cost, full.cost);
+    EXPECT_TRUE(e.cost_gradient == full.cost_gradient) << free_tf;
+    EXPECT_TRUE(e.constraint_jacobian == full.constraint_jacobian) << free_tf;
+    EXPECT_TRUE(e.adjoint_initial == full.adjoint_initial) << free_tf;
+    EXPECT_EQ(&pass.with_gradient(), &e);  // the backward pass is run once
+  }
+}

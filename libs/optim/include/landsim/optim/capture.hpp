@@ -14,6 +14,7 @@
 // whose zero with ν, dJ/dtf + νᵀ dΨ/dtf = 0, is the discretised problem's transversality condition.
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "landsim/airframe/dynamics.hpp"
@@ -94,6 +95,28 @@ struct CaptureEvaluation {
 
 // Throws std::runtime_error when CVODES fails (e.g. the trajectory diverges) or x(tf) is not finite.
 CaptureEvaluation evaluate_capture(const CaptureProblem& problem, const Eigen::VectorXd& theta, bool gradient);
+
+namespace detail {
+struct CaptureSession;  // capture.cpp: the CVODES integration of one θ
+}
+
+// One forward pass that keeps CVODES's checkpoints, so that its gradient is the backward pass alone: the gradient
+// method evaluates its trial points so, and the accepted one's gradient does not fly the forward pass again
+// (docs/optimization.md "Cost of a gradient"). The same figures as evaluate_capture, bit for bit. Throws what it
+// throws; the problem must outlive the pass.
+class CaptureForwardPass {
+ public:
+  CaptureForwardPass(const CaptureProblem& problem, Eigen::VectorXd theta);
+  ~CaptureForwardPass();
+  CaptureForwardPass(CaptureForwardPass&&) noexcept;
+  CaptureForwardPass& operator=(CaptureForwardPass&&) noexcept;
+  const CaptureEvaluation& evaluation() const;  // J, Ψ, x(tf); no gradient
+  // The evaluation with dJ/dθ, dΨ/dθ and p(0) (the backward pass, run on the first call).
+  const CaptureEvaluation& with_gradient();
+
+ private:
+  std::unique_ptr<detail::CaptureSession> session_;
+};
 
 struct CaptureSample {
   double t;

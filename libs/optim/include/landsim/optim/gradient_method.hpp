@@ -79,7 +79,8 @@ struct GradientResult {
   CaptureEvaluation evaluation;  // at theta, with gradients
   ConstraintVector nu = ConstraintVector::Zero();  // the multiplier estimate −I_ΨΨ⁻¹ I_ΨJ at theta ([A] ν)
   std::vector<GradientIteration> history;  // one per iteration, from θ0
-  int evaluations = 0;                      // forward passes (each gradient is one forward + one backward)
+  int evaluations = 0;                      // forward passes: the start's and every trial point's (a gradient is
+                                            // then the backward pass of the trial taken)
   int corrections = 0;                      // full steps accepted after a second-order correction
   int held = 0;                             // parameters held at a bound in the last iteration (DecisionBounds)
   GradientStatus status = GradientStatus::kMaxIterations;
