@@ -198,3 +198,37 @@ TEST(ShipLineGuidance, NonlinearAircraftFliesTheMinimumTimeProgramOntoTheMovingL
   }
   std::printf("worst flown / analytic time: %.2f\n", worst_ratio);
 }
+
+// The bank-change lead's roll_lag (docs/guidance.md): on this B747 (flaps 20, 80 m/s, 300 m; the bank flight of the
+// runs above) the bank passes the mid-point of a 0 → 30° change and of a +30° → −30° reversal this long after the
+// command, beyond the half-transition of the reference the lead assumes (6°/s, 3°/s²). roll_lag is the larger of the
+// two lags, rounded up.
+TEST(ShipLineGuidance, TheRollLagIsTheBanksDelayPastTheMidPointBehindItsReference) {
+  airframe::TrimRequest req;
+  req.airspeed = kAirspeed;
+  req.height = kHeight;
+  DesignedFlight flight("approach_flaps20", req);
+  BankFlight autopilot(flight, kHeight, kAirspeed);
+  State x = flight.trim.x;
+  Controls u = flight.trim.u;
+  double roll_in = -1, reversal = -1;  // s after the command, the bank at the change's mid-point
+  const double frame = DesignedFlight::kFrame;
+  for (int k = 0; k * frame <= 80; ++k) {
+    const double t = k * frame;
+    const double command = t < 1 ? 0.0 : t < 41 ? kBankLimit : -kBankLimit;
+    const auto e = flight.evaluate(x, u);
+    u = autopilot.controls(x, e, command);
+    x = flight.plant.step(x, u, Eigen::Vector3d::Zero(), t).x;
+    if (roll_in < 0 && x[kGamma] >= 0.5 * kBankLimit) roll_in = t + frame - 1;
+    if (t > 41 && reversal < 0 && x[kGamma] <= 0) reversal = t + frame - 41;
+  }
+  const control::ShipLineGuidanceParams p;
+  const double lag_in = roll_in - (control::bank_change_lead(kBankLimit, p) - p.roll_lag);
+  const double lag_reversal = reversal - (control::bank_change_lead(2 * kBankLimit, p) - p.roll_lag);
+  std::printf("mid-point after %.2f s (0 -> 30 deg) and %.2f s (reversal): lags %.2f s and %.2f s behind the "
+              "reference, roll_lag %.1f s\n", roll_in, reversal, lag_in, lag_reversal, p.roll_lag);
+  ASSERT_GT(roll_in, 0);
+  ASSERT_GT(reversal, 0);
+  EXPECT_LE(std::max(lag_in, lag_reversal), p.roll_lag);
+  EXPECT_GT(std::max(lag_in, lag_reversal), p.roll_lag - 0.5);
+}
