@@ -8,8 +8,8 @@
 //   flare, from the gear height H_f at t_f: H_cmd(t) = (H_f + H_c) e^{−(t − t_f)/τ} − H_c, with τ = (H_f + H_c)/|Vy_f|
 //   (the profile starts tangent to the path flown) and H_c = v_td H_f / (|Vy_f| − v_td) (it reaches the ground at the
 //   sink rate v_td); Vy_cmd = dH_cmd/dt + k_H (H_cmd − H).
-//   flare along a given path (SPEC §13: the pilot's own flare, over the distance s = Xg − Xg_f flown from its start):
-//   Vy_cmd = (dH_path/ds)·Ẋg + k_H (H_path(s) − H), the path held at its end.
+//   flare along a given path (SPEC §13: the pilot's own flare, over the distance s = Xg − Xg_f flown from its
+//   start): Vy_cmd = (dH_path/ds)·Ẋg + k_H (H_path(s) − H), the path held at its end.
 #include <optional>
 
 #include "landsim/control/capture_path.hpp"

@@ -31,8 +31,8 @@ struct PilotFlare {
 inline constexpr int kFlarePathFrames = 10;
 
 // Flies the vehicle's pilot (his settings, the vehicle's configuration, still air) from the glideslope through his
-// flare to touchdown and reads off the flare the autoland is to fly: his law and his path. Throws std::invalid_argument without a pilot,
-// std::runtime_error if his flare does not end in a touchdown.
+// flare to touchdown and reads off the flare the autoland is to fly: his law and his path. Throws
+// std::invalid_argument without a pilot, std::runtime_error if his flare does not end in a touchdown.
 PilotFlare anthropocentric_flare(const Scenario& s, const Vehicle& v);
 
 struct PilotCapture {
@@ -68,11 +68,11 @@ PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v, const 
 using control::DesiredTrajectory;
 
 // What an anthropocentric vehicle's autoland flies, solved once per run (issue 11; docs/trajopt.md): the pilot's flare
-// (anthropocentric_flare's law, and its path with `flare_shape: pilot_path`) and, on a runway, his capture — the vehicle's pilot_capture when given, else
-// anthropocentric_capture's path; on the deck none (the capture from the beam). The vehicle's nominal_wind is the air
-// of the nominal landing (deck_landing.hpp): landsim-trajopt replaces it by the one the requester measured.
-// Throws std::invalid_argument when the vehicle is not `desired_trajectory: anthropocentric`, and what
-// anthropocentric_flare and anthropocentric_capture throw.
+// (anthropocentric_flare's law, and its path with `flare_shape: pilot_path`) and, on a runway, his capture — the
+// vehicle's pilot_capture when given, else anthropocentric_capture's path; on the deck none (the capture from the
+// beam). The vehicle's nominal_wind is the air of the nominal landing (deck_landing.hpp): landsim-trajopt replaces it
+// by the one the requester measured. Throws std::invalid_argument when the vehicle is not `desired_trajectory:
+// anthropocentric`, and what anthropocentric_flare and anthropocentric_capture throw.
 DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const CaptureProgress& progress = {});
 
 // desired_trajectory for the scenario's vehicles, as the in-process runner's solver (automatic_controls.hpp).
