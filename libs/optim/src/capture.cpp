@@ -196,7 +196,7 @@ struct detail::CaptureSession {
       : p(problem), theta(std::move(th)), context(validated(problem, theta), theta) {
     const IntegrationTolerances& tol = p.tolerances;
     const double tf = context.grid.tf;
-    y = s.vector(kStateSize);
+    N_Vector y = s.vector(kStateSize);
     view(y) = p.x0;
     configure_forward(s, context, y, tol, tf);
     N_Vector q = s.vector(1);
@@ -276,7 +276,6 @@ struct detail::CaptureSession {
   const Eigen::VectorXd theta;
   Context context;  // refers to theta
   Cvodes s;
-  N_Vector y = nullptr;
   CaptureEvaluation e;
 };
 

@@ -102,8 +102,8 @@ struct CaptureSession;  // capture.cpp: the CVODES integration of one θ
 
 // One forward pass that keeps CVODES's checkpoints, so that its gradient is the backward pass alone: the gradient
 // method evaluates its trial points so, and the accepted one's gradient does not fly the forward pass again
-// (docs/optimization.md "Cost of a gradient"). The same figures as evaluate_capture, bit for bit. Throws what it
-// throws; the problem must outlive the pass.
+// (docs/optimization.md "Cost of a gradient"). The same figures as evaluate_capture, bit for bit. Throws what
+// evaluate_capture throws; the problem must outlive the pass.
 class CaptureForwardPass {
  public:
   CaptureForwardPass(const CaptureProblem& problem, Eigen::VectorXd theta);
