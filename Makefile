@@ -54,6 +54,7 @@ bench: build
 	$(BUILD)/tests/bench/bench_trajopt 1000
 	tests/bench/in_process.sh $(BUILD)
 	tests/bench/distributed.sh $(BUILD)
+	tests/bench/many_vehicles.sh $(BUILD)
 	tests/bench/hosts.sh $(BUILD)
 
 clean:

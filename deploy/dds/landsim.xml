@@ -60,11 +60,15 @@
          goes"); a process that stops is found by its participant's lease of 1.5 s. A write to a full history
          (unacknowledged samples of a lagging reader) blocks 20 ms, then libs/dds tries again, for a minute; in a
          turn on arrival it keeps the sample for its service's own thread instead (the middleware's thread must
-         go back to take the acknowledgements: docs/runtime.md "Turns on arrival"). -->
+         go back to take the acknowledgements: docs/runtime.md "Turns on arrival"). Resource limits (docs/runtime.md
+         "What a run can hold"): the per-vehicle topics one instance a vehicle, up to 1024 (`landsim run` refuses a
+         larger world before anything starts); the batches are unkeyed, one instance of up to 5000 samples in flight
+         (a writer with more than 64 vehicles sends several a turn). Fast DDS allocates as samples come, not to these
+         bounds. -->
     <data_writer profile_name="step">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>320000</max_samples><max_instances>64</max_instances><max_samples_per_instance>5000</max_samples_per_instance></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>5120000</max_samples><max_instances>1024</max_instances><max_samples_per_instance>5000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>20000000</nanosec></max_blocking_time></reliability>
@@ -76,7 +80,7 @@
     <data_reader profile_name="step">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>320000</max_samples><max_instances>64</max_instances><max_samples_per_instance>5000</max_samples_per_instance></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>5120000</max_samples><max_instances>1024</max_instances><max_samples_per_instance>5000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -86,10 +90,13 @@
     </data_reader>
 
     <!-- Configuration and run-level messages (grants, events, run configuration, summary): reliable, kept for
-         participants that join late. -->
+         participants that join late. The keyed ones (vehicle_end, summary, event) one instance a vehicle and the
+         run's own events (vehicle 0): 1025, for the step topics' 1024 vehicles, each keeping its last 100. Fast DDS's
+         default of 10 instances stalled every distributed run of more than ten vehicles (issue 37). -->
     <data_writer profile_name="config">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>102500</max_samples><max_instances>1025</max_instances><max_samples_per_instance>100</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -99,6 +106,7 @@
     <data_reader profile_name="config">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>102500</max_samples><max_instances>1025</max_instances><max_samples_per_instance>100</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -106,10 +114,12 @@
       </qos>
     </data_reader>
     <!-- The services' logs of a run over hosts (docs/deployment.md "Logs"): reliable and whole, kept for an
-         orchestrator that matches late. -->
+         orchestrator that matches late. One instance a host's service and one for the host itself: 256 (up to 28 hosts
+         of every service); a transient-local writer keeps every sample it wrote, 10000 of up to 4 KiB a service. -->
     <data_writer profile_name="log">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>2560000</max_samples><max_instances>256</max_instances><max_samples_per_instance>10000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -119,6 +129,7 @@
     <data_reader profile_name="log">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>2560000</max_samples><max_instances>256</max_instances><max_samples_per_instance>10000</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -126,10 +137,12 @@
       </qos>
     </data_reader>
     <!-- `landsim echo` (docs/topic-contract.md "Watching a run"): best effort, volatile, the last 256 samples of an
-         instance: no writer waits for it, so a consumer that stalls never slows or stops the run. -->
+         instance (of every vehicle, as the run's own readers): no writer waits for it, so a consumer that stalls never
+         slows or stops the run. -->
     <data_reader profile_name="echo">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <resourceLimitsQos><max_samples>262400</max_samples><max_instances>1025</max_instances><max_samples_per_instance>256</max_samples_per_instance></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>

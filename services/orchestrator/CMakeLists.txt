@@ -13,7 +13,7 @@ target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT
 
 # The distributed runtime (runtime_module.hpp): a module `landsim` loads on its first distributed command, so that its
 # in-process commands never load Fast DDS (issue 14). -Bsymbolic: the module's calls stay inside it.
-add_library(landsim_runtime MODULE distributed.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
+add_library(landsim_runtime MODULE distributed.cpp capacity_check.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
                                    optimize_command.cpp security_command.cpp host_command.cpp deployment.cpp service_logs.cpp
                                    echo_command.cpp topic_json.cpp topics_command.cpp replay_command.cpp
                                    runtime_entry.cpp)

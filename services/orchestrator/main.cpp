@@ -263,6 +263,7 @@ int main(int argc, char** argv) {
       const auto& w = dist.without;  // the recorder started elsewhere has written its CSV files already
       const bool recorder_elsewhere =
           !in_process && (dist.attach || std::find(w.begin(), w.end(), "recorder") != w.end());
+      if (!in_process) orchestrator::runtime().check_capacity(s, dist);  // before the folder is touched (issue 37)
       orchestrator::prepare_run_folder(out, force, recorder_elsewhere);
       std::vector<std::string> manifest_lines;
       if (!overrides.empty()) {  // the run flies its folder's concrete scenario: `landsim run` it to fly it again

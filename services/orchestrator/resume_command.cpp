@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "capacity_check.hpp"
 #include "checkpoint.hpp"
 #include "landsim/sim/checkpoint_file.hpp"
 #include "usage_error.hpp"
@@ -39,6 +40,7 @@ void write_run_options(const sim::Scenario& s, const DistributedOptions& o) {
 // Every attempt of a distributed run: the first from o.resume_from, then — a service died, restarts are left — every
 // service stopped and restarted from the last complete checkpoint (the start when there is none), on a fresh domain.
 int run_distributed(const sim::Scenario& s, const DistributedOptions& options) {
+  check_capacity(s, options);  // `landsim run` asked already; a campaign's run and a resume ask here
   DistributedOptions o = options;
   if (o.checkpoint_every > 0 && o.resume_from == 0) {
     fs::create_directories(o.out);

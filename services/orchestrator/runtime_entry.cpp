@@ -3,6 +3,6 @@
 
 extern "C" const landsim::orchestrator::RuntimeModule* landsim_runtime_module() {
   using namespace landsim::orchestrator;
-  static const RuntimeModule module{&run_distributed, &resume, &optimize, &security_permissions, &host, &echo, &topics, &replay};
+  static const RuntimeModule module{&check_capacity, &run_distributed, &resume, &optimize, &security_permissions, &host, &echo, &topics, &replay};
   return &module;
 }

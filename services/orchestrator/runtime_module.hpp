@@ -3,6 +3,7 @@
 // in-process commands (`run --in-process`, `validate`, `campaign`, the reports) never map Fast DDS and OpenSSL,
 // whose loading — some 560 page faults of ~35 µs each on these machines — was a quarter of a 150 s in-process run
 // (docs/runtime.md "In one process"). The module is build/bin/landsim-runtime.so, beside the executable.
+#include "capacity_check.hpp"
 #include "distributed.hpp"
 #include "echo_command.hpp"
 #include "topics_command.hpp"
@@ -16,6 +17,7 @@ namespace landsim::orchestrator {
 
 // What the module does for `landsim` (each as the function of the same name in its header).
 struct RuntimeModule {
+  void (*check_capacity)(const sim::Scenario& s, const DistributedOptions& o);
   int (*run_distributed)(const sim::Scenario& s, const DistributedOptions& o);
   int (*resume)(const ResumeOptions& o);
   int (*optimize)(const OptimizeOptions& o);

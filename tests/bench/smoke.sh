@@ -32,4 +32,5 @@ step distributed.sh 'make demo: .* real-time factor' "$here/distributed.sh" "$bu
 step in_process.sh 'landsim run turbulence.yaml --in-process: median' "$here/in_process.sh" "$build" 1
 step campaign.sh 'per-landing cost' "$here/campaign.sh" "$build" 4 2
 step starts.sh '2 of 2 starts' "$here/starts.sh" "$build" 2
+step many_vehicles.sh "64 vehicles distributed: .* real time" "$here/many_vehicles.sh" "$build" 1 "1 64"
 step hosts.sh 'over three hosts|not measured' "$here/hosts.sh" "$build" 2

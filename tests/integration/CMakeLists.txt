@@ -69,3 +69,5 @@ add_executable(landsim-link-delay link_delay.cpp)
 target_link_libraries(landsim-link-delay PRIVATE PkgConfig::NETFILTER_QUEUE)
 set_target_properties(landsim-link-delay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_dependencies(test_deployment landsim-link-delay)
+# Issue 37: worlds of many vehicles distributed (16, 65: beyond one batch), bit for bit; a world the profile cannot carry.
+landsim_integration_test(test_many_vehicles test_many_vehicles.cpp)

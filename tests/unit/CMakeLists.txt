@@ -33,6 +33,9 @@ target_link_libraries(test_roster PRIVATE landsim_dds)
 landsim_unit_test(test_serve dds/test_serve.cpp)
 target_link_libraries(test_serve PRIVATE landsim_dds)
 target_link_libraries(test_topology PRIVATE landsim_service_common)
+# Issue 37: what a run's DDS profile can carry (keyed topics, resource limits), read from the XML before anything starts.
+landsim_unit_test(test_capacity dds/test_capacity.cpp)
+target_link_libraries(test_capacity PRIVATE landsim_dds)
 landsim_unit_test(test_nav nav/test_ils.cpp)
 target_link_libraries(test_nav PRIVATE landsim_nav)
 # A library tested alone (no landsim_sim), so that its test builds small; extra programs beside it write the CSV

@@ -24,7 +24,7 @@ using landsim::dds::Role;
 
 namespace {
 
-// The project's profile with histories of 1000 samples on the step topics (320000 in deploy/dds/landsim.xml), so
+// The project's profile with histories of 1000 samples on the step topics (5120000 in deploy/dds/landsim.xml), so
 // that a full one is reached in a test, and no intraprocess delivery: a service's samples come through the
 // transport's thread, as between the run's processes (within one process Fast DDS would run the reader's listener,
 // and so a turn on arrival, on the writing thread). For every test of this program, before its first participant.
@@ -36,8 +36,8 @@ class SmallHistories : public ::testing::Environment {
     text << in.rdbuf();
     std::string xml = text.str();
     const std::pair<std::string, std::string> smaller[] = {
-        {"<max_samples>320000</max_samples>", "<max_samples>1000</max_samples>"},
-        {"<max_instances>64</max_instances>", "<max_instances>1</max_instances>"},  // one vehicle
+        {"<max_samples>5120000</max_samples>", "<max_samples>1000</max_samples>"},
+        {"<max_instances>1024</max_instances>", "<max_instances>1</max_instances>"},  // one vehicle
         {"<max_samples_per_instance>5000</max_samples_per_instance>", "<max_samples_per_instance>1000</max_samples_per_instance>"}};
     for (const auto& [from, to] : smaller)
       for (auto at = xml.find(from); at != std::string::npos; at = xml.find(from)) xml.replace(at, from.size(), to);
