@@ -30,7 +30,7 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # summary.json, manifest.json (issue 16)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# Pure model libraries (SPEC.md): no DDS, no files, no clocks.
+# Pure model libraries (docs/specification.md): no DDS, no files, no clocks.
 add_subdirectory(libs/core)
 add_subdirectory(libs/atmosphere)
 add_subdirectory(libs/airframe)

@@ -1,4 +1,5 @@
-# One folder per process (DESIGN "services/"); every executable goes to build/bin, where `landsim` finds them.
+# One folder per process (docs/architecture.md "services/"); every executable goes to build/bin, where `landsim` finds
+# them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Each service links the part of libs/sim it uses (the ship and the atmosphere the simulation's for the checkpoint
 # formats only).

@@ -1,4 +1,4 @@
-# Boeing 747-100 in the approach and landing configurations, in the seed's axes (SPEC §0, §1).
+# Boeing 747-100 in the approach and landing configurations, in the seed's axes (docs/specification.md §0, §1).
 #
 # Source of every aerodynamic and mass number: R. K. Heffley, W. F. Jewell, "Aircraft Handling Qualities Data",
 # NASA CR-2144, 1972, Section IX (B-747): Tables IX-1 (condition 1), IX-2 (condition 2), IX-3 (weight, inertias,
@@ -7,7 +7,7 @@
 # angle of attack (measured from the fuselage reference line); rate derivatives per p·b/2V, r·b/2V, q·c/2V.
 # docs/aircraft-b747.md lists each conversion and the decisions taken where the sources disagree.
 #
-# Conversion from the US convention (SPEC §0): mx = Cl, my = −Cn, mz = Cm; ωx = p, ωy = −r, ωz = q;
+# Conversion from the US convention (docs/specification.md §0): mx = Cl, my = −Cn, mz = Cm; ωx = p, ωy = −r, ωz = q;
 # Cz = CY (z1 to the right wing = US y). The seed scales ωz and α̇ by b/V (b = chord), US data by c/(2V): so
 # mz^ω̄z = Cmq/2, mz^ᾱ = Cmα̇/2, Cy^ω̄z = CLq/2, Cy^ᾱ = CLα̇/2. Lateral rates: ω·l/(2V) in both, l = span.
 # Lift and drag: Cy0 = CL − CLα·α_ref (δB = 0 at the reference: the 747 trims with its stabilizer); parabolic

@@ -32,7 +32,7 @@ dispersions:
   - key: vehicles[*].initial.trim.airspeed  # the start's speed error
     normal: {mean: 0 kt, sigma: 2 kt}
     offset: true
-  - key: vehicles[*].pilot.glideslope.delay # the pilot's reaction delay (SPEC §9), pilot and takeover variants
+  - key: vehicles[*].pilot.glideslope.delay # the pilot's reaction delay (docs/specification.md §9), pilot and takeover variants
     truncated_normal: {mean: 0.3 s, sigma: 0.05 s, low: 0.2 s, high: 0.45 s}
-  - key: vehicles[takeover].takeover.height # where the pilot takes over (SPEC §13)
+  - key: vehicles[takeover].takeover.height # where the pilot takes over (docs/specification.md §13)
     uniform: {low: 30 m, high: 100 m}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- The project's default Fast DDS profile (DESIGN "Runs, QoS, discovery"; ../shared/dds/README.md):
+<!-- The project's default Fast DDS profile (docs/architecture.md "Runs, QoS, discovery"; docs/architecture.md "Discovery"):
      every participant on shared memory and UDP on 127.0.0.1 only, unicast discovery with 127.0.0.1 as the
      initial peer; no DDS packet leaves loopback. QoS of the lockstep topics below; libs/dds loads this file
      (LANDSIM_DDS_PROFILE overrides the path), so QoS is tuned here without recompiling. -->
@@ -34,7 +34,7 @@
           <transport_id>landsim_udp_loopback</transport_id>
         </userTransports>
         <builtin>
-          <!-- liveness (docs/runtime.md "Liveness"): a participant that sends nothing for 1.5 s (stopped, hung,
+          <!-- liveness (docs/topic-contract.md "Ownership and liveness"): a participant that sends nothing for 1.5 s (stopped, hung,
                crashed, unreachable) is dropped by every other; it announces itself every 100 ms when idle. Shorter
                leases dropped live processes on a machine loaded 20 times over its cores. -->
           <discovery_config>

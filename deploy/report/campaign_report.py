@@ -19,7 +19,8 @@ import matplotlib.patches as patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# The touchdown figures of SPEC §15 that the report draws (the `runs` columns of the design), with their labels.
+# The touchdown figures of docs/specification.md §15 that the report draws (the `runs` columns of the design), with
+# their labels.
 HISTOGRAMS = [
     ("sink_rate_mps", "sink rate at touchdown, m/s"),
     ("past_threshold_m", "touchdown past the threshold, m"),

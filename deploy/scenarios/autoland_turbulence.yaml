@@ -1,4 +1,4 @@
-# The automatic landing of SPEC §5–§7: a Boeing 747-100 vectored at 45° onto the localizer 15 km out, level at
+# The automatic landing of docs/specification.md §5–§7: a Boeing 747-100 vectored at 45° onto the localizer 15 km out, level at
 # 450 m, glideslope capture from below, flare, touchdown — the loops designed from the aircraft's own
 # linearization (docs/autopilot-design.md), in moderate Dryden turbulence with a headwind.
 description: automatic landing from vectoring at 45 degrees, moderate turbulence and a 5 m/s headwind

@@ -1,7 +1,7 @@
 # The base of the four-variant campaign (deploy/campaigns/four_variants.yaml, docs/campaigns.md): four 747-100s in
-# one shared world of light Dryden turbulence and a headwind — the automatic landing of SPEC §5–§7 with the flare
-# thrust laws R2 and R1 (SPEC §10), the modelled pilot from the glideslope (SPEC §9) and the autoland that the pilot
-# takes over at 60 m (SPEC §13). The autolands join the localizer from 25° and capture the glideslope from below
+# one shared world of light Dryden turbulence and a headwind — the automatic landing of docs/specification.md §5–§7 with the flare
+# thrust laws R2 and R1 (docs/specification.md §10), the modelled pilot from the glideslope (docs/specification.md §9) and the autoland that the pilot
+# takes over at 60 m (docs/specification.md §13). The autolands join the localizer from 25° and capture the glideslope from below
 # 5.5 km out; about 85 s of flight each, so that a 40-run campaign is a short test.
 description: four variants for a touchdown-dispersion campaign (autoland R2, autoland R1, pilot, takeover)
 aircraft: ../aircraft/b747-100.yaml

@@ -1,4 +1,4 @@
-# `make demo` (SPEC §13, DESIGN "What it is"): the anthropocentric autoland — flying the modelled pilot's own flare
+# `make demo` (docs/specification.md §13, docs/architecture.md "What it is"): the anthropocentric autoland — flying the modelled pilot's own flare
 # (docs/pilot-landing.md) — beside a conventional autoland (flare at 15 m, throttle held), each flown once to the
 # ground by the automatics and once with the pilot taking over at his own flare height, in one shared world: light
 # Dryden turbulence, a crosswind, the ship — every service a process, the pilot's would-be controls on the topic.

@@ -1,4 +1,4 @@
-# The seed's point H1 ([A] Table 1, SPEC §11): the start of the glideslope capture, 12 km out at 862 m,
+# The seed's point H1 ([A] Table 1, docs/specification.md §11): the start of the glideslope capture, 12 km out at 862 m,
 # integrated open loop. The seed's throttle, rudder and ailerons; the elevator is our 747's own trim elevator at
 # H1's airspeed and height (`landsim trim deploy/aircraft/b747-100.yaml --airspeed 107.7 --height 862`),
 # because the seed's δB = −0.08905 rad trims the seed's (unpublished) aircraft: on ours it is a strong nose-up

@@ -1,4 +1,4 @@
-# SPEC §9, §10: the modelled pilot lands the Boeing 747-100 from the glideslope (80 m), calm air — the seed's pilot
+# docs/specification.md §9, §10: the modelled pilot lands the Boeing 747-100 from the glideslope (80 m), calm air — the seed's pilot
 # (T_D = 2 s, T1 = 0.2 s; our reaction delay 0.3 s) with its glideslope gain K_stab, the flare gain K_y and the
 # flare height and thrust law of the flare-zone optimum (`landsim flare-zone` on this file; docs/pilot-landing.md).
 description: the modelled pilot lands from the glideslope, calm air

@@ -1,6 +1,6 @@
 # Four guidance variants in one shared world (the runtime issue's shared-world scenario): one atmosphere with
 # moderate Dryden turbulence and a crosswind, one ship, four 747s — the modelled pilot on the glideslope (the pilot
-# service, SPEC §9) and three autopilot holds — in the same field.
+# service, docs/specification.md §9) and three autopilot holds — in the same field.
 description: four variants, one world (turbulence, crosswind, ship)
 aircraft: ../aircraft/b747-100.yaml
 configuration: approach_flaps20

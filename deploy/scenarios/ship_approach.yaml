@@ -1,4 +1,4 @@
-# SPEC §14, [S]: three 747s brought onto the moving ship's final-approach line by the minimum-time bank program
+# docs/specification.md §14, [S]: three 747s brought onto the moving ship's final-approach line by the minimum-time bank program
 # (libs/guidance, flown by the roll channel: libs/control/ship_line_guidance) in one world with the ship service —
 # level at 300 m, 80 m/s, γ0 = 30°; a 10 kt wind. The approach and landing on the deck are not modelled yet.
 description: three aircraft onto the moving ship's approach line, one world

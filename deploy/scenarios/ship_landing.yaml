@@ -1,4 +1,4 @@
-# SPEC §14 then §5–§7, §13 (docs/ship-landing.md): three 747s landed on the moving ship's deck in one world. Each is
+# docs/specification.md §14 then §5–§7, §13 (docs/ship-landing.md): three 747s landed on the moving ship's deck in one world. Each is
 # brought onto the ship's final-approach line by the minimum-time bank program (joining it at least 9 km behind the
 # touchdown point, [S]'s x_m ≤ x_r, so that the glideslope is met from below), then the autoland flies the
 # localizer, glideslope and flare in the deck's axes. Variants: the conventional autoland, the anthropocentric one

@@ -1,4 +1,4 @@
-# SPEC §13: the anthropocentric autoland (the pilot's own flare, docs/pilot-landing.md) and the modelled pilot taking
+# docs/specification.md §13: the anthropocentric autoland (the pilot's own flare, docs/pilot-landing.md) and the modelled pilot taking
 # over at 60 m on the glideslope — the pilot service publishes what he would do all along, and flies from there.
 description: anthropocentric autoland, the pilot takes over at 60 m
 aircraft: ../aircraft/b747-100.yaml

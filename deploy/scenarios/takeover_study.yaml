@@ -1,4 +1,4 @@
-# SPEC §13: the anthropocentric autoland beside a conventional one, each with the same modelled pilot ready to take
+# docs/specification.md §13: the anthropocentric autoland beside a conventional one, each with the same modelled pilot ready to take
 # over (docs/pilot-landing.md). Vectored at 45° onto the localizer 15 km out at 450 m, glideslope capture from below,
 # flare, touchdown; calm air. `landsim takeover-study` flies this file with takeovers all along the approach.
 description: anthropocentric and conventional autoland, the same pilot ready to take over

@@ -50,7 +50,7 @@ def main():
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8, loc="lower right", title="Δφвект: overshoot")
         axes[i][0].set_ylabel("Zg, m")
-    fig.suptitle("full autoland (flaps 30, 140 kt): localizer captures, SPEC §7 asks ≤ 0.1 DDM beyond the course")
+    fig.suptitle("full autoland (flaps 30, 140 kt): localizer captures, docs/specification.md §7 asks ≤ 0.1 DDM beyond the course")
     fig.tight_layout()
     fig.savefig(a.out, dpi=110)
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Top view of the localizer captures of SPEC §7 at every intercept angle (docs/autopilot-design.md): the tracks
+"""Top view of the localizer captures of docs/specification.md §7 at every intercept angle (docs/autopilot-design.md): the tracks
 that `LocalizerCapture.*` (tests/unit/control/test_localizer_capture.cpp) writes when LANDSIM_CAPTURES_CSV is set.
 `make docs-plots` runs it."""
 import argparse

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The allowable flare-height zones of SPEC §10 for the four thrust laws (the seed's Fig. 5): the CSV that
+"""The allowable flare-height zones of docs/specification.md §10 for the four thrust laws (the seed's Fig. 5): the CSV that
 `landsim flare-zone SCENARIO --chart-csv FILE` writes (docs/pilot-landing.md). `make docs-plots` runs it."""
 import argparse
 import csv

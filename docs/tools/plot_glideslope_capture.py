@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The glideslope capture of the anthropocentric autoland (SPEC §13, docs/pilot-landing.md): the modelled pilot's
+"""The glideslope capture of the anthropocentric autoland (docs/specification.md §13, docs/pilot-landing.md): the modelled pilot's
 §11 optimal capture path and the height flown along it, beside the conventional capture from the beam — height over
 the glideslope, ny and elevator versus Xg. Data: the CSV `AnthropocentricCapture.*`
 (tests/unit/sim/test_anthropocentric_capture.cpp) writes when LANDSIM_GLIDESLOPE_CAPTURE_CSV is set.

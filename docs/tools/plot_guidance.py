@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""SPEC §14: redraws [S] Figs. 2-7 for docs/guidance.md from the CSV of `guidance_figures CSV_DIR`.
+"""docs/specification.md §14: redraws [S] Figs. 2-7 for docs/guidance.md from the CSV of `guidance_figures CSV_DIR`.
 
 Usage: /usr/bin/python3 docs/tools/plot_guidance.py CSV_DIR [IMG_DIR=docs/img]
 """

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A synthetic glideslope record and its identified compensatory-pilot fit (docs/pilot.md, SPEC §9):
+"""A synthetic glideslope record and its identified compensatory-pilot fit (docs/pilot.md, docs/specification.md §9):
     ./build-p/tests/unit/pilot_identification_report /tmp/pilot_record.csv
     python3 docs/tools/plot_pilot_fit.py /tmp/pilot_record.csv docs/img/pilot_identification.png"""
 import csv

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The seed's Fig. 7 ([S], SPEC §14) flown on the nonlinear B747 (docs/guidance.md, "Flown on the nonlinear
+"""The seed's Fig. 7 ([S], docs/specification.md §14) flown on the nonlinear B747 (docs/guidance.md, "Flown on the nonlinear
 aircraft"): the tracks `ShipLineGuidance.*` (tests/unit/control/test_ship_line_guidance.cpp) writes when
 LANDSIM_SHIP_GUIDANCE_CSV is set. Panels: example 5 on the ground (east, north) with the ship, as Fig. 7; every case
 on the line's axes (relative to the moving ship); the bank against time, flown and as the analytic program (γ0 = 30°, from the initial state) has it.

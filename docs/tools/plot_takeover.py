@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The takeover study of SPEC §13 (docs/pilot-landing.md): the largest elevator and height difference from each
+"""The takeover study of docs/specification.md §13 (docs/pilot-landing.md): the largest elevator and height difference from each
 autoland variant's own landing after the pilot takes over, at every takeover point — the CSV that
 `landsim takeover-study SCENARIO --csv FILE` writes. `make docs-plots` runs it."""
 import argparse

@@ -1,5 +1,6 @@
-// landsim-atmosphere (SPEC §2, DESIGN data flow step 2): the shared world's air at every vehicle.
-// For each VehicleState(i, k) it publishes AirData(i, k): the wind field and density at that place and time.
+// landsim-atmosphere (docs/specification.md §2, docs/architecture.md "Processes and data flow" step 2): the shared
+// world's air at every vehicle. For each VehicleState(i, k) it publishes AirData(i, k): the wind field and density at
+// that place and time.
 #include <spdlog/spdlog.h>
 
 #include "checkpoint.hpp"

@@ -1,8 +1,8 @@
-// landsim-autopilot (DESIGN data flow step 3): every vehicle's automatic controls — open loop, holds, the autoland of
-// SPEC §5–§7, the ship approach of §14, the deck landing — engaged while the plant's arbitration says so; the
-// autoland's mode on each Controls (a takeover's trigger) and its changes as events. An anthropocentric autoland's
-// desired trajectory (SPEC §13) is landsim-trajopt's answer, asked once: on a runway before the run, over a deck at
-// step 0, in the air over the deck that the ship's state gives.
+// landsim-autopilot (docs/architecture.md "Processes and data flow" step 3): every vehicle's automatic controls — open
+// loop, holds, the autoland of docs/specification.md §5–§7, the ship approach of §14, the deck landing — engaged while
+// the plant's arbitration says so; the autoland's mode on each Controls (a takeover's trigger) and its changes as
+// events. An anthropocentric autoland's desired trajectory (docs/specification.md §13) is landsim-trajopt's answer,
+// asked once: on a runway before the run, over a deck at step 0, in the air over the deck that the ship's state gives.
 #include <algorithm>
 #include <map>
 #include <memory>

@@ -1,8 +1,9 @@
 #pragma once
-// The loop of a control source's process (DESIGN data flow step 3), shared by landsim-autopilot and landsim-pilot:
-// Controls(i, k) from VehicleState(i, k) (the state, the controls flown over frame k − 1 and the engaged source),
-// AirData(i, k) and, with a ship, ShipState(k) — each from the role that owns it, joined by step. Each process
-// computes only its own source's controls; the plant's arbitration says which one flies (docs/topic-contract.md).
+// The loop of a control source's process (docs/architecture.md "Processes and data flow" step 3), shared by
+// landsim-autopilot and landsim-pilot: Controls(i, k) from VehicleState(i, k) (the state, the controls flown over frame
+// k − 1 and the engaged source), AirData(i, k) and, with a ship, ShipState(k) — each from the role that owns it, joined
+// by step. Each process computes only its own source's controls; the plant's arbitration says which one flies
+// (docs/topic-contract.md).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>

@@ -9,7 +9,7 @@ namespace landsim::orchestrator {
 
 sim::Table limits_table(const sim::TouchdownTolerances& t) {
   const double deg = units::kDeg;
-  // Each criterion's limits in its column's unit (the base scenario's tolerances, SPEC §15).
+  // Each criterion's limits in its column's unit (the base scenario's tolerances, docs/specification.md §15).
   const std::map<std::string, std::pair<double, double>> bounds{
       {"short", {t.min_past_threshold, 0.0}},
       {"long", {0.0, t.max_past_threshold}},

@@ -1,7 +1,7 @@
 #pragma once
 // The limits a campaign's touchdowns are judged by (docs/campaigns.md "Statistics after AC 120-28D"): the base
-// scenario's tolerances (SPEC §15, sim::TouchdownTolerances) with the probability FAA AC 120-28D Appendix 3 requires
-// of not exceeding each, as the `limits` table.
+// scenario's tolerances (docs/specification.md §15, sim::TouchdownTolerances) with the probability FAA AC 120-28D
+// Appendix 3 requires of not exceeding each, as the `limits` table.
 #include "landsim/sim/table.hpp"
 #include "landsim/sim/touchdown_tolerances.hpp"
 

@@ -17,7 +17,8 @@ namespace landsim::orchestrator {
 namespace fs = std::filesystem;
 namespace {
 
-// The columns after the dispersed values: SPEC §15's touchdown figures, the approach figures, the criteria.
+// The columns after the dispersed values: docs/specification.md §15's touchdown figures, the approach figures, the
+// criteria.
 const std::vector<std::string> kFigures{
     "sink_rate_mps", "past_threshold_m", "lateral_m", "airspeed_mps", "pitch_deg", "bank_deg", "heading_error_deg",
     "touchdown_time_s", "peak_load_factor", "max_glideslope_deviation_m", "max_lateral_deviation_m",

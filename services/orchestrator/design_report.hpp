@@ -1,6 +1,6 @@
 #pragma once
-// `landsim design`: the autopilot loops of SPEC §5, §6 designed for an aircraft at a trim, printed with the
-// identified dynamics, every gain, and each closed loop's Hurwitz verdict, margins μk and step metrics;
+// `landsim design`: the autopilot loops of docs/specification.md §5, §6 designed for an aircraft at a trim, printed
+// with the identified dynamics, every gain, and each closed loop's Hurwitz verdict, margins μk and step metrics;
 // optionally the loops' step responses as CSV (for docs/tools/plot_autopilot_design.py).
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
-// `landsim run` over DDS (DESIGN "Processes and data flow", "Time: lockstep"): spawns the services of the run's
-// topology on its own domain — but those started elsewhere (--without, --attach), which it waits for — waits until
-// each is ready, grants steps in a window, shows progress, stops the run when a service dies, collects the
+// `landsim run` over DDS (docs/architecture.md "Processes and data flow", "Time: lockstep"): spawns the services of the
+// run's topology on its own domain — but those started elsewhere (--without, --attach), which it waits for — waits
+// until each is ready, grants steps in a window, shows progress, stops the run when a service dies, collects the
 // summaries and writes the run folder.
 #include <string>
 #include <vector>

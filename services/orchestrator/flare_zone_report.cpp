@@ -50,7 +50,7 @@ int flare_zone_report(const std::string& scenario_file, const std::string& chart
                                                control::FlareThrust::kR3, control::FlareThrust::kR4};
   const pilot::GainSearch gains{pilot::kFlareRanges.gain.min, pilot::kFlareRanges.gain.max};
   const auto& p = setup.scenario.vehicles.front().pilot->flare;
-  std::cout << std::fixed << std::setprecision(2) << "flare-height zones (SPEC §10) for the pilot T_D " << p.td << " s, T1 " << p.t1
+  std::cout << std::fixed << std::setprecision(2) << "flare-height zones (docs/specification.md §10) for the pilot T_D " << p.td << " s, T1 " << p.t1
             << " s, τ " << p.tau << " s; touchdown " << setup.tolerances.min_past_threshold << "…"
             << setup.tolerances.max_past_threshold << " m past the threshold, sink ≤ " << setup.tolerances.max_sink
             << " m/s, airspeed ≥ approach − " << setup.max_speed_loss / units::kKnot << " kt\n";

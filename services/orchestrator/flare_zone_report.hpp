@@ -1,8 +1,9 @@
 #pragma once
-// `landsim flare-zone SCENARIO [--vehicle N]`: SPEC §10's allowable flare-height zones for the pilot of the scenario's
-// vehicle 1 as the scenario trims it, or of vehicle N (and of a vehicle 1 that lands on the deck) in the nominal air of
-// its landing (sim::nominal_landing) — the directed search for the optimum over the thrust laws R1…R4 and K_y, printed as a table; optionally every zone
-// on a K_y grid as CSV for the zone chart (docs/tools/plot_flare_zone.py, the seed's Fig. 5).
+// `landsim flare-zone SCENARIO [--vehicle N]`: docs/specification.md §10's allowable flare-height zones for the pilot
+// of the scenario's vehicle 1 as the scenario trims it, or of vehicle N (and of a vehicle 1 that lands on the deck) in
+// the nominal air of its landing (sim::nominal_landing) — the directed search for the optimum over the thrust laws
+// R1…R4 and K_y, printed as a table; optionally every zone on a K_y grid as CSV for the zone chart
+// (docs/tools/plot_flare_zone.py, the seed's Fig. 5).
 #include <optional>
 #include <string>
 

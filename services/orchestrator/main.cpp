@@ -1,4 +1,4 @@
-// landsim: the command a user types (DESIGN "Commands"): `run` (distributed over DDS by default, or
+// landsim: the command a user types (docs/architecture.md "Commands"): `run` (distributed over DDS by default, or
 // --in-process), `validate`, `trim`, `optimize` (one trajopt request).
 #include <CLI/CLI.hpp>
 #include <spdlog/cfg/env.h>
@@ -109,7 +109,7 @@ int trim_report(const std::string& aircraft_file, const std::string& config, dou
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"landsim: approach and landing simulation (SPEC.md, DESIGN.md)"};
+  CLI::App app{"landsim: approach and landing simulation (docs/specification.md, docs/architecture.md)"};
   app.require_subcommand(1);
   app.fallthrough();  // --log-level also after the command's own options
   app.set_version_flag("--version", "landsim " LANDSIM_VERSION " (" LANDSIM_COMMIT ")");
@@ -141,14 +141,14 @@ int main(int argc, char** argv) {
   trim_cmd->add_option("--height", height, "height, m");
   std::string modes_csv;
   trim_cmd->add_option("--modes-csv", modes_csv, "write the eigenvalues of both blocks to this CSV");
-  auto* design_cmd = app.add_subcommand("design", "design the autopilot loops (SPEC §5, §6) for an aircraft at a trim");
+  auto* design_cmd = app.add_subcommand("design", "design the autopilot loops (docs/specification.md §5, §6) for an aircraft at a trim");
   design_cmd->add_option("aircraft", aircraft, "aircraft YAML")->required();
   design_cmd->add_option("--config", config, "configuration name");
   design_cmd->add_option("--airspeed", airspeed, "true airspeed, m/s");
   design_cmd->add_option("--height", height, "height, m");
   std::string responses_csv;
   design_cmd->add_option("--responses-csv", responses_csv, "write the loops' step responses to this CSV");
-  auto* zone_cmd = app.add_subcommand("flare-zone", "the pilot's allowable flare-height zones and their optimum (SPEC §10)");
+  auto* zone_cmd = app.add_subcommand("flare-zone", "the pilot's allowable flare-height zones and their optimum (docs/specification.md §10)");
   zone_cmd->add_option("scenario", file, "scenario YAML whose vehicle 1 has a pilot, trimmed on the glideslope")->required();
   std::string chart_csv;
   int chart_points = 8;
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
   std::optional<int> zone_vehicle;
   zone_cmd->add_option("--vehicle", zone_vehicle,
                        "this vehicle's pilot, trimmed on the glideslope in the nominal air of its landing (a deck's)");
-  auto* takeover_cmd = app.add_subcommand("takeover-study", "pilot takeovers all along the approach (SPEC §13)");
+  auto* takeover_cmd = app.add_subcommand("takeover-study", "pilot takeovers all along the approach (docs/specification.md §13)");
   takeover_cmd->add_option("scenario", file, "scenario YAML: autoland variants, each with a pilot")->required();
   std::string takeover_csv;
   double window = 10;

@@ -1,7 +1,7 @@
 #pragma once
 // `landsim optimize KIND --param name=value … [--params-file FILE.yaml] [--scenario FILE] [--domain N] [--attach]`: one request to
-// landsim-trajopt from the shell (DESIGN "Commands"; docs/trajopt.md). Without a trajopt answering on the domain
-// the command starts one for itself (and stops it at the end), unless --attach requires one.
+// landsim-trajopt from the shell (docs/architecture.md "Commands"; docs/trajopt.md). Without a trajopt answering on the
+// domain the command starts one for itself (and stops it at the end), unless --attach requires one.
 #include <CLI/CLI.hpp>
 
 #include <string>

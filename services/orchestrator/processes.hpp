@@ -1,5 +1,5 @@
 #pragma once
-// The run's child processes: spawned with their command lines, watched, stopped (DESIGN "Behaviour under
+// The run's child processes: spawned with their command lines, watched, stopped (docs/architecture.md "Behaviour under
 // trouble": a service that dies is named, within the time it takes to notice an exit). A child gets SIGTERM when
 // the orchestrator ends, however it ends.
 #include <sys/resource.h>

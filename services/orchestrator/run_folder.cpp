@@ -165,8 +165,8 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
                    {"involuntary_switches", u.involuntary_switches}};
     j["processes"] = p;
   }
-  // What the touchdowns were judged against (SPEC §15; the scenario's `tolerances:`) and the glide path, for a
-  // reader that draws them (the run's report, libs/python/landsim).
+  // What the touchdowns were judged against (docs/specification.md §15; the scenario's `tolerances:`) and the glide
+  // path, for a reader that draws them (the run's report, libs/python/landsim).
   const sim::TouchdownTolerances& tol = s.tolerances;
   Json tolerances;
   put(tolerances, "threshold_x_m", tol.threshold_x);
@@ -198,14 +198,14 @@ void write_summary(const std::string& dir, const sim::Scenario& s, const sim::Ru
     put(o, "pitch_deg", x[kTheta] / deg);
     put(o, "bank_deg", x[kGamma] / deg);
     put(o, "heading_deg", x[kPsi] / deg);
-    const sim::ApproachSummary& a = v.approach;  // SPEC §15 over the approach, in the landing's axes
+    const sim::ApproachSummary& a = v.approach;  // docs/specification.md §15 over the approach, in the landing's axes
     Json approach;
     put(approach, "peak_load_factor", a.peak_load_factor);
     put(approach, "max_glideslope_deviation_m", a.max_glideslope_deviation);
     put(approach, "max_lateral_deviation_m", a.max_lateral_deviation);
     approach["bank_limit_exceedances"] = a.bank_limit_exceedances;
     o["approach"] = approach;
-    if (v.reason == sim::EndReason::kTouchdown) {  // SPEC §15, in the runway's or the moving deck's axes
+    if (v.reason == sim::EndReason::kTouchdown) {  // docs/specification.md §15, in the runway's or the moving deck's axes
       const auto t = sim::evaluate_touchdown(v.landing, s.tolerances);
       o["landed_on"] = s.vehicle(v.vehicle).lands_on_deck() ? "deck" : "runway";
       put(o, "past_threshold_m", t.past_threshold);

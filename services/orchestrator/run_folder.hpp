@@ -1,6 +1,6 @@
 #pragma once
-// A run folder (DESIGN "Runs"; docs/runtime.md "The run folder"): manifest (scenario and aircraft copies, version,
-// mode), one CSV per vehicle, summary.json — written last and atomically, so a summary present means the run
+// A run folder (docs/architecture.md "Runs"; docs/runtime.md "The run folder"): manifest (scenario and aircraft copies,
+// version, mode), one CSV per vehicle, summary.json — written last and atomically, so a summary present means the run
 // finished — and the per-vehicle summary table printed at the end. Every write is checked (sim::WriteError).
 #include <sys/resource.h>
 

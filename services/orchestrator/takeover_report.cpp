@@ -14,7 +14,7 @@ int takeover_report(const std::string& scenario_file, const std::string& csv_fil
   for (const auto& v : s.vehicles)
     if (v.pilot) pilot_flare = v.pilot->flare_law.height;
   const auto outcomes = sim::takeover_study(s, sim::standard_takeover_points(pilot_flare), window);
-  std::printf("takeover study (SPEC §13), transients over %.0f s against each variant's automatic landing\n", window);
+  std::printf("takeover study (docs/specification.md §13), transients over %.0f s against each variant's automatic landing\n", window);
   std::printf("%-16s %-24s %8s %8s %10s %8s %10s %8s  %s\n", "variant", "takeover", "t, s", "h, m", "max ΔδB°",
               "max Δh m", "past thr m", "sink", "touchdown");
   std::ofstream csv;

@@ -1,7 +1,8 @@
 #pragma once
 // A topic's sample as a JSON object (`landsim echo`, docs/topic-contract.md "Watching a run"): for the topics the
 // recorder keeps as CSV, the keys are its columns' names and the values the same numbers (the x and u arrays by
-// their SPEC §1 names), so that a line of `landsim echo` and a row of the recorder's file are one and the same.
+// their docs/specification.md §1 names), so that a line of `landsim echo` and a row of the recorder's file are one and
+// the same.
 #include <nlohmann/json.hpp>
 
 #include "landsim/dds/topics.hpp"

@@ -1,8 +1,8 @@
-// landsim-pilot (DESIGN data flow step 3, SPEC §9, §13): the modelled pilot of every vehicle that has one. He always
-// publishes what he would do (Controls with source "pilot"); he flies when the plant's arbitration engages him, and
-// takes the controls over from those flown the first step he does. A pilot with `capture: regulator` who takes over
-// during the capture flies the §11 regulator's plan (issue 17), which landsim-trajopt solves from the state of that
-// step: the step waits for it.
+// landsim-pilot (docs/architecture.md "Processes and data flow" step 3, docs/specification.md §9, §13): the modelled
+// pilot of every vehicle that has one. He always publishes what he would do (Controls with source "pilot"); he flies
+// when the plant's arbitration engages him, and takes the controls over from those flown the first step he does. A
+// pilot with `capture: regulator` who takes over during the capture flies the §11 regulator's plan (issue 17), which
+// landsim-trajopt solves from the state of that step: the step waits for it.
 #include <algorithm>
 #include <memory>
 

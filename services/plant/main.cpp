@@ -1,8 +1,8 @@
-// landsim-plant (SPEC §1, DESIGN data flow steps 1 and 4): one or several vehicles. Trims each in the air the
-// atmosphere gives at its trim point (VehicleState and AirData of step −1); publishes VehicleState(i, k) when step k
-// is granted, with the controls flown over frame k − 1 and the source that flies frame k (the arbitration of
-// SPEC §13's takeover, sim::Arbiter); with AirData(i, k) and that source's Controls(i, k) flies frame k
-// (sim::fly_frame, as the in-process runner does).
+// landsim-plant (docs/specification.md §1, docs/architecture.md "Processes and data flow" steps 1 and 4): one or
+// several vehicles. Trims each in the air the atmosphere gives at its trim point (VehicleState and AirData of step −1);
+// publishes VehicleState(i, k) when step k is granted, with the controls flown over frame k − 1 and the source that
+// flies frame k (the arbitration of docs/specification.md §13's takeover, sim::Arbiter); with AirData(i, k) and that
+// source's Controls(i, k) flies frame k (sim::fly_frame, as the in-process runner does).
 #include <spdlog/spdlog.h>
 
 #include <limits>
@@ -148,7 +148,7 @@ int main(int argc, char** argv) try {
           if (sim::moving_deck(s, *r.v)) deck = services::ship_of(ships.at(r.k));
         }
       }
-      // Step k granted: who flies frame k (SPEC §13's arbitration), and state k out.
+      // Step k granted: who flies frame k (docs/specification.md §13's arbitration), and state k out.
       const auto open_frame = [&] {
         const double t = static_cast<double>(r.k) * s.frame;
         r.engaged = r.arbiter->decide(t, airframe::main_gear_height(r.x, s.aircraft), r.mode);

@@ -1,5 +1,5 @@
-// landsim-recorder (DESIGN "Runs"): the run's data topics to CSV (keep-all, reliable), sequence gaps detected and
-// reported, and per vehicle the joined frame file vehicle_<id>.csv — the same rows, bit for bit, that the
+// landsim-recorder (docs/architecture.md "Runs"): the run's data topics to CSV (keep-all, reliable), sequence gaps
+// detected and reported, and per vehicle the joined frame file vehicle_<id>.csv — the same rows, bit for bit, that the
 // in-process runner writes — and its Summary at the end; every topic of the run, as DDS carried it, into
 // recording.db (topic_recorder.hpp).
 #include <spdlog/spdlog.h>

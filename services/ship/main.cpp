@@ -1,5 +1,5 @@
-// landsim-ship (SPEC §4): the ship's state at every granted step — the model's, or with --replay a recorded run's
-// (recorded_ship.hpp).
+// landsim-ship (docs/specification.md §4): the ship's state at every granted step — the model's, or with --replay a
+// recorded run's (recorded_ship.hpp).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters shared by the SPEC §11 and §12 requests: the criterion's weights k1…k7 ([A] (1)).
+// Parameters shared by the docs/specification.md §11 and §12 requests: the criterion's weights k1…k7 ([A] (1)).
 #include "landsim/optim/criterion.hpp"
 #include "named_parameters.hpp"
 

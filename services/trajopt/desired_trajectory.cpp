@@ -1,6 +1,6 @@
-// desired_trajectory (SPEC §13; issue 11: solved once per run, here, before the first step is granted): one of the
-// run's anthropocentric vehicles — the pilot's flare and, on a runway, his §11 glideslope capture — by
-// sim::desired_trajectory, in the nominal air the requester measured (on the deck: from the ship's topic), with a
+// desired_trajectory (docs/specification.md §13; issue 11: solved once per run, here, before the first step is
+// granted): one of the run's anthropocentric vehicles — the pilot's flare and, on a runway, his §11 glideslope capture
+// — by sim::desired_trajectory, in the nominal air the requester measured (on the deck: from the ship's topic), with a
 // progress reply per gradient iteration of the capture.
 #include <limits>
 
@@ -30,7 +30,7 @@ Eigen::Vector3d nominal_wind(NamedParameters& p, const sim::Vehicle& v) {
     w[i] = v.lands_on_deck() ? p.required(name, "m/s") : p.optional(name, 0.0, "m/s");
     if (!v.lands_on_deck() && w[i] != 0)
       throw RequestError("parameter '" + name + "' (m/s): " + std::to_string(w[i]) + ", but vehicle " +
-                         std::to_string(v.id) + " lands on the runway, in still air (SPEC §13): 0 or none");
+                         std::to_string(v.id) + " lands on the runway, in still air (docs/specification.md §13): 0 or none");
   }
   return w;
 }
@@ -45,7 +45,7 @@ Job plan_desired_trajectory(const Request& q, const Models& m) {
   if (!v.anthropocentric)
     throw RequestError("parameter 'vehicle': vehicle " + std::to_string(v.id) + " '" + v.name +
                        "' flies no desired trajectory of the pilot's (its autoland is not 'desired_trajectory: "
-                       "anthropocentric', SPEC §13)");
+                       "anthropocentric', docs/specification.md §13)");
   v.nominal_wind = nominal_wind(p, v);
   p.reject_unknown();
 

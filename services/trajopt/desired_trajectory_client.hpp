@@ -1,7 +1,8 @@
 #pragma once
-// A run's service asks landsim-trajopt for a vehicle's desired trajectory (SPEC §13; issue 11: solved once per run,
-// by trajopt, before the first step is granted), on the service's own participant (docs/trajopt.md,
-// "desired_trajectory"), or for its pilot's regulator plan at a takeover ("pilot_regulator"). The answer is sim::desired_trajectory's for that vehicle in that nominal air, bit for bit.
+// A run's service asks landsim-trajopt for a vehicle's desired trajectory (docs/specification.md §13; issue 11: solved
+// once per run, by trajopt, before the first step is granted), on the service's own participant (docs/trajopt.md,
+// "desired_trajectory"), or for its pilot's regulator plan at a takeover ("pilot_regulator"). The answer is
+// sim::desired_trajectory's for that vehicle in that nominal air, bit for bit.
 #include <Eigen/Core>
 
 #include <chrono>

@@ -1,5 +1,5 @@
-// glideslope_capture (SPEC §11, [A] §2): from x0 (default [A] Table 1 point H1) fly the criterion's optimal
-// controls on a ControlGrid for tf — libs/optim glideslope_capture + minimize_capture, a progress reply per
+// glideslope_capture (docs/specification.md §11, [A] §2): from x0 (default [A] Table 1 point H1) fly the criterion's
+// optimal controls on a ControlGrid for tf — libs/optim glideslope_capture + minimize_capture, a progress reply per
 // gradient iteration (J, |Ψ|), then θ and the trajectory.
 #include <array>
 

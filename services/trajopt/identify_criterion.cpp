@@ -1,5 +1,5 @@
-// identify_criterion (SPEC §12, [A] §2): the pilot's weights k1…k7 and multipliers ν from a recorded capture
-// (data: 17 numbers a sample, t, x[12], u[4]) by Rosenbrock's method — libs/optim identify_pilot_criterion.
+// identify_criterion (docs/specification.md §12, [A] §2): the pilot's weights k1…k7 and multipliers ν from a recorded
+// capture (data: 17 numbers a sample, t, x[12], u[4]) by Rosenbrock's method — libs/optim identify_pilot_criterion.
 #include "landsim/optim/capture.hpp"
 #include "landsim/optim/inverse.hpp"
 #include "problems.hpp"

@@ -1,7 +1,7 @@
-// landsim-trajopt (DESIGN "Processes": trajopt answers requests by request id from any process, any time; one
-// process serves all vehicles). Reads landsim/optimization_request, answers on landsim/optimization_reply:
-// ship_guidance (SPEC §14) at once on this loop, glideslope_capture (§11), identify_criterion (§12) and
-// desired_trajectory (§13, of the --scenario's vehicles) on worker threads with progress replies. Every request is
+// landsim-trajopt (docs/architecture.md "Processes": trajopt answers requests by request id from any process, any time;
+// one process serves all vehicles). Reads landsim/optimization_request, answers on landsim/optimization_reply:
+// ship_guidance (docs/specification.md §14) at once on this loop, glideslope_capture (§11), identify_criterion (§12)
+// and desired_trajectory (§13, of the --scenario's vehicles) on worker threads with progress replies. Every request is
 // checked and caught on its own: a bad one gets an error reply naming the field, and the service answers the next.
 // Needs no run: started by hand or by `landsim optimize`; with --scenario it is part of that run (`landsim run` starts
 // it when a vehicle is anthropocentric) and announces ready like every service.
@@ -65,7 +65,7 @@ struct Cancelled {};
 int main(int argc, char** argv) try {
   const Options options = parse_options(argc, argv);
   const airframe::Aircraft aircraft = sim::load_aircraft(options.aircraft);
-  // Loaded whole before serving, so a bad file stops the service with its file, line and field (DESIGN).
+  // Loaded whole before serving, so a bad file stops the service with its file, line and field (docs/architecture.md).
   const std::optional<sim::Scenario> scenario =
       options.scenario.empty() ? std::nullopt : std::optional(sim::load_scenario(options.scenario));
   const Models models{&aircraft, &aircraft.configuration(options.configuration), scenario ? &*scenario : nullptr};

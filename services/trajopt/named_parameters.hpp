@@ -1,6 +1,7 @@
 #pragma once
 // A request's named parameters (idl/optimization.idl: names[i] = values[i], SI units), checked one by one: a bad
-// request is answered with a RequestError that names the field and says why (DESIGN "Behaviour under trouble").
+// request is answered with a RequestError that names the field and says why (docs/architecture.md "Behaviour under
+// trouble").
 #include <limits>
 #include <map>
 #include <set>

@@ -13,7 +13,8 @@ struct Vehicle;
 
 namespace landsim::trajopt {
 
-// SPEC §14: the minimum-time bank program onto the ship's moving line — microseconds, answered at once.
+// docs/specification.md §14: the minimum-time bank program onto the ship's moving line — microseconds, answered at
+// once.
 Reply answer_ship_guidance(const Request& q);
 
 // A long problem, checked on the receiving loop and solved later on a worker; `progress` publishes a progress reply
@@ -29,12 +30,13 @@ struct Models {
   const sim::Scenario* scenario = nullptr;
 };
 
-// SPEC §11: the glideslope capture by the gradient method (libs/optim minimize_capture) — seconds.
+// docs/specification.md §11: the glideslope capture by the gradient method (libs/optim minimize_capture) — seconds.
 Job plan_glideslope_capture(const Request& q, const Models& m);
-// SPEC §12: the pilot's criterion identified from a recorded capture (libs/optim identify_pilot_criterion).
+// docs/specification.md §12: the pilot's criterion identified from a recorded capture (libs/optim
+// identify_pilot_criterion).
 Job plan_identify_criterion(const Request& q, const Models& m);
-// SPEC §13: the anthropocentric desired trajectory of one of the scenario's vehicles (libs/sim desired_trajectory),
-// in the nominal air the requester gives — seconds (a runway capture: three §11 solutions).
+// docs/specification.md §13: the anthropocentric desired trajectory of one of the scenario's vehicles (libs/sim
+// desired_trajectory), in the nominal air the requester gives — seconds (a runway capture: three §11 solutions).
 Job plan_desired_trajectory(const Request& q, const Models& m);
 // Issue 17: the §11 regulator's plan of a vehicle's pilot taking over in the state given (libs/sim
 // pilot_regulator_plan) — a fraction of a second: one §11 solution.

@@ -25,7 +25,7 @@ constexpr double kMaxSpeed = 340;     // m/s
 constexpr Range kOffset{-kMaxOffset, kMaxOffset};
 constexpr Range kVelocity{-kMaxSpeed, kMaxSpeed};
 
-// [A] Table 1, point H1 (SPEC §11; the same start as docs/optimization.md's figures).
+// [A] Table 1, point H1 (docs/specification.md §11; the same start as docs/optimization.md's figures).
 State h1() {
   State x;
   x << 107.0, -12.38, -1.923, -1.342e-2, -1.992e-2, -1.812e-3, 4.847e-2, -5.855e-2, 2.035e-2, -1.208e4, 862.2, 551.8;
@@ -74,7 +74,7 @@ ShipGuidanceRequest check_ship_guidance(NamedParameters& p) {
   const double cross = g.on_line.wind_across - g.on_line.ship_across;
   if (!(std::abs(cross) < g.airspeed))
     throw RequestError("parameters 'wind_across' - 'ship_across' (m/s): |" + std::to_string(cross) +
-                       "| is not below 'airspeed' " + std::to_string(g.airspeed) + ": the line cannot be held (SPEC §14)");
+                       "| is not below 'airspeed' " + std::to_string(g.airspeed) + ": the line cannot be held (docs/specification.md §14)");
   r.samples = p.integer("samples", 50, 0, 100000);
   p.reject_unknown();
   return r;

@@ -19,15 +19,16 @@ namespace landsim::trajopt {
 inline constexpr std::array<const char*, kStateSize> kStateUnits{"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s",
                                                                  "rad", "rad", "rad", "m",     "m",     "m"};
 
-// ship_guidance (SPEC §14), answered on the receiving loop: its bounds keep the candidates' search short (the
-// turns onto ψ_П + 2πn up to the best time: about tan γ0 · τ_best / 2π of them), so no request holds the loop.
+// ship_guidance (docs/specification.md §14), answered on the receiving loop: its bounds keep the candidates' search
+// short (the turns onto ψ_П + 2πn up to the best time: about tan γ0 · τ_best / 2π of them), so no request holds the
+// loop.
 struct ShipGuidanceRequest {
   guidance::GuidanceProblem problem;
   int samples = 50;
 };
 ShipGuidanceRequest check_ship_guidance(NamedParameters& p);
 
-// glideslope_capture (SPEC §11).
+// glideslope_capture (docs/specification.md §11).
 struct CaptureRequest {
   State x0;
   double tf = 30;
@@ -39,7 +40,7 @@ struct CaptureRequest {
 };
 CaptureRequest check_glideslope_capture(NamedParameters& p);
 
-// identify_criterion (SPEC §12): its parameters and the record in `data` (17 numbers a sample).
+// identify_criterion (docs/specification.md §12): its parameters and the record in `data` (17 numbers a sample).
 struct IdentifyRequest {
   int intervals = 10;
   optim::CriterionWeights guess;

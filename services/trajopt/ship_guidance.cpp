@@ -1,5 +1,5 @@
-// ship_guidance (SPEC §14, [S]): the request's physical problem → guidance::min_time_program → the bank program
-// in seconds and radians, its normalised durations verbatim, and the trajectory relative to the line.
+// ship_guidance (docs/specification.md §14, [S]): the request's physical problem → guidance::min_time_program → the
+// bank program in seconds and radians, its normalised durations verbatim, and the trajectory relative to the line.
 #include "landsim/guidance/min_time_guidance.hpp"
 #include "landsim/guidance/program_simulation.hpp"
 #include "problems.hpp"
@@ -15,7 +15,7 @@ Reply answer_ship_guidance(const Request& q) {
 
   const guidance::NormalisedProblem n = guidance::normalise(g);
   const guidance::BankProgram program = guidance::min_time_program(n);
-  if (!program.found) return reply_to(q, "error", "no bank program found for this state (SPEC §14)");
+  if (!program.found) return reply_to(q, "error", "no bank program found for this state (docs/specification.md §14)");
   const guidance::Normalisation scale = guidance::normalisation(g);
   Reply r = reply_to(q, "ok",
                      program.structure() + " " + program.region() +

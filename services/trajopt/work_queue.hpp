@@ -1,6 +1,6 @@
 #pragma once
-// The long requests' workers (DESIGN: one trajopt serves all, so several requests are in flight): a FIFO of jobs
-// run by a fixed number of threads. Stopping drops the jobs not started and joins the threads.
+// The long requests' workers (docs/architecture.md: one trajopt serves all, so several requests are in flight): a FIFO
+// of jobs run by a fixed number of threads. Stopping drops the jobs not started and joins the threads.
 #include <condition_variable>
 #include <deque>
 #include <functional>

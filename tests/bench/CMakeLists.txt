@@ -7,10 +7,10 @@ add_executable(landsim-dds-ping dds_ping.cpp)
 target_link_libraries(landsim-dds-ping PRIVATE landsim_dds)
 set_target_properties(landsim-dds-ping PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# SPEC §14: minimum-time guidance queries per second.
+# docs/specification.md §14: minimum-time guidance queries per second.
 add_executable(bench_guidance bench_guidance.cpp)
 target_link_libraries(bench_guidance PRIVATE landsim_guidance benchmark::benchmark)
-# SPEC §11: the glideslope capture from H1 (docs/optimization.md).
+# docs/specification.md §11: the glideslope capture from H1 (docs/optimization.md).
 add_executable(bench_optim bench_optim.cpp)
 target_link_libraries(bench_optim PRIVATE landsim_optim landsim_sim benchmark::benchmark)
 target_compile_definitions(bench_optim PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

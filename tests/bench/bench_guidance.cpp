@@ -1,5 +1,5 @@
-// SPEC §14: minimum-time guidance queries per second, in process (goal: one query < 10 µs). Random initial
-// states and conditions drawn once; each iteration solves one problem from normalised inputs, and one from
+// docs/specification.md §14: minimum-time guidance queries per second, in process (goal: one query < 10 µs). Random
+// initial states and conditions drawn once; each iteration solves one problem from normalised inputs, and one from
 // physical inputs (normalisation (5) included).
 #include <benchmark/benchmark.h>
 

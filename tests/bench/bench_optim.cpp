@@ -1,8 +1,8 @@
-// SPEC §11: the capture from [A] Table 1 point H1 (docs/optimization.md's convergence figures). One gradient
-// (CVODES forward + adjoint) per control-grid size, and whole solutions with [A]'s fixed metric and the
+// docs/specification.md §11: the capture from [A] Table 1 point H1 (docs/optimization.md's convergence figures). One
+// gradient (CVODES forward + adjoint) per control-grid size, and whole solutions with [A]'s fixed metric and the
 // quasi-Newton metric, with the seed's weights (k3 → |k3|), tf = 30 s — and with tf free from 30 s (issue 17).
 // Counters: iterations, J, ‖Ψ‖ (scaled), first-order residual relative to the start, εr and εk at tf (degrees), tf.
-// And SPEC §12 (BM_IdentifyThenFlyFromH2, BM_PilotWeightsCramerRao).
+// And docs/specification.md §12 (BM_IdentifyThenFlyFromH2, BM_PilotWeightsCramerRao).
 #include <benchmark/benchmark.h>
 
 #include "landsim/core/units.hpp"
@@ -62,10 +62,10 @@ BENCHMARK(BM_CaptureH1)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-// SPEC §12 with [A] Fig. 3's experiment: identify the synthetic pilot (§11 from H1, tight) from a 30–50 % wrong guess,
-// then fly the identified and the true criterion from a second start H2 and compare. The seed prints no H2 state;
-// ours is H1 mirrored about the runway's vertical plane (left of the localizer, heading right), 2 km nearer and
-// 262 m lower. Counters: the worst weight error, the largest position and control differences from H2.
+// docs/specification.md §12 with [A] Fig. 3's experiment: identify the synthetic pilot (§11 from H1, tight) from a
+// 30–50 % wrong guess, then fly the identified and the true criterion from a second start H2 and compare. The seed
+// prints no H2 state; ours is H1 mirrored about the runway's vertical plane (left of the localizer, heading right), 2
+// km nearer and 262 m lower. Counters: the worst weight error, the largest position and control differences from H2.
 void BM_IdentifyThenFlyFromH2(benchmark::State& state) {
   const optim_test::SolvedCapture pilot = optim_test::solve_h1_capture(true);
   const CriterionWeights truth = pilot.problem.criterion.k;
@@ -104,9 +104,9 @@ void BM_IdentifyThenFlyFromH2(benchmark::State& state) {
 }
 BENCHMARK(BM_IdentifyThenFlyFromH2)->Iterations(1)->Unit(benchmark::kSecond);
 
-// SPEC §12, what one record can identify at all: the Cramér–Rao bound on the synthetic pilot's weights (H1, tight,
-// 601 samples) at sensor grade, k5 fixed (identifiability.hpp). Counters: the bound on σ(ln k_i) with the start
-// unknown and known, and the sensor-grade multiple at which the worst weight's bound reaches 5 %. ≈ 4 min.
+// docs/specification.md §12, what one record can identify at all: the Cramér–Rao bound on the synthetic pilot's weights
+// (H1, tight, 601 samples) at sensor grade, k5 fixed (identifiability.hpp). Counters: the bound on σ(ln k_i) with the
+// start unknown and known, and the sensor-grade multiple at which the worst weight's bound reaches 5 %. ≈ 4 min.
 void BM_PilotWeightsCramerRao(benchmark::State& state) {
   const optim_test::SolvedCapture pilot = optim_test::solve_h1_capture(true);
   const SensorNoise grade = optim_test::sensor_grade();

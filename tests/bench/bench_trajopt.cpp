@@ -1,5 +1,5 @@
-// docs/trajopt.md: the round trip of a ship_guidance request (SPEC §14) to landsim-trajopt over DDS (this
-// runtime, profile and transport) next to the in-process query. Starts its own trajopt on a free domain.
+// docs/trajopt.md: the round trip of a ship_guidance request (docs/specification.md §14) to landsim-trajopt over DDS
+// (this runtime, profile and transport) next to the in-process query. Starts its own trajopt on a free domain.
 // Usage: bench_trajopt [requests = 1000]. Goal: round trip < 2 ms.
 #include <signal.h>
 #include <sys/wait.h>

@@ -88,8 +88,8 @@ TEST(Distributed, SharedWorldGivesEveryVehicleTheSameFieldAtTheSamePlaceAndTime)
   EXPECT_EQ(read_file(dir + "/run/events.csv").find("sequence_gap"), std::string::npos);
 }
 
-// The automatic landing (SPEC §5–§7) flown by the autopilot service: the same history as in-process, and its
-// mode transitions published as events, in the order of a real autoland.
+// The automatic landing (docs/specification.md §5–§7) flown by the autopilot service: the same history as in-process,
+// and its mode transitions published as events, in the order of a real autoland.
 TEST(Distributed, AutolandGivesTheInProcessHistoryAndReportsItsModes) {
   const std::string dir = temp_dir();
   expect_equal_histories_to_touchdown("autoland.yaml", dir);
@@ -103,8 +103,9 @@ TEST(Distributed, AutolandGivesTheInProcessHistoryAndReportsItsModes) {
   EXPECT_LT(glideslope, flare);
 }
 
-// SPEC §13: the pilot service beside the autopilot — the same history as in-process through the takeover; the pilot's
-// controls on the topic at every step (not engaged before the takeover, engaged after), the takeover an event.
+// docs/specification.md §13: the pilot service beside the autopilot — the same history as in-process through the
+// takeover; the pilot's controls on the topic at every step (not engaged before the takeover, engaged after), the
+// takeover an event.
 TEST(Distributed, APilotTakeoverGivesTheInProcessHistory) {
   const std::string dir = temp_dir();
   expect_equal_histories_to_touchdown("takeover.yaml", dir);
@@ -144,9 +145,9 @@ TEST(Distributed, ABiasedIlsAndALoadingGiveTheInProcessHistory) {
   expect_equal_histories_to_touchdown_of(file, dir);
 }
 
-// SPEC §14: three aircraft onto the moving ship's line, the ship a service of its own: every history as in-process.
-// The deck landing (docs/ship-landing.md): the ship approach's program, the hand-over on the line and the autoland
-// in the deck's axes, with the ship service in the world — three variants, the pilot taking over in one.
+// docs/specification.md §14: three aircraft onto the moving ship's line, the ship a service of its own: every history
+// as in-process. The deck landing (docs/ship-landing.md): the ship approach's program, the hand-over on the line and
+// the autoland in the deck's axes, with the ship service in the world — three variants, the pilot taking over in one.
 TEST(Distributed, AShipLandingGivesTheInProcessHistoriesAndLandsOnTheDeck) {
   const std::string dir = temp_dir();
   std::string out;
@@ -159,7 +160,7 @@ TEST(Distributed, AShipLandingGivesTheInProcessHistoriesAndLandsOnTheDeck) {
   }
   const nlohmann::json summary = read_json(dir + "/distributed/summary.json"),
                        in_process = read_json(dir + "/in-process/summary.json");
-  // SPEC §15 over the approach: the recorder's monitor sees what the in-process runner's does.
+  // docs/specification.md §15 over the approach: the recorder's monitor sees what the in-process runner's does.
   ASSERT_EQ(summary["vehicles"].size(), 3u) << summary.dump(2);
   for (std::size_t v = 0; v < 3; ++v)
     EXPECT_EQ(summary["vehicles"][v]["approach"], in_process["vehicles"][v]["approach"]) << "vehicle " << v + 1;

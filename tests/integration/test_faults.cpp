@@ -1,5 +1,5 @@
 // A service killed mid-run stops the run within 2 s, naming the process, with a non-zero exit, and every
-// recorded CSV readable up to its last complete line (DESIGN "Behaviour under trouble").
+// recorded CSV readable up to its last complete line (docs/architecture.md "Behaviour under trouble").
 #include <gtest/gtest.h>
 
 #include <iostream>

@@ -1,6 +1,6 @@
 // An external consumer that no one here wrote — Eclipse Cyclone DDS, types from our idl/ by Cyclone's idlc —
 // reads the vehicle states of a distributed run, equal to what the recorder wrote; and, while it runs, a
-// capture on every interface finds no UDP packet outside loopback (../shared/dds/README.md).
+// capture on every interface finds no UDP packet outside loopback (docs/architecture.md "Discovery").
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,4 +1,4 @@
-// Trustworthy runs (issue 12; docs/runtime.md "Liveness", docs/topic-contract.md "Ownership and liveness"): a service
+// Trustworthy runs (issue 12; docs/topic-contract.md "Ownership and liveness", docs/topic-contract.md "Ownership and liveness"): a service
 // stopped is named within 2 s; the services leave when their orchestrator is gone, spawned or started by hand; a
 // second atmosphere, ship or orchestrator on a running run's domain is refused and named, and the histories are the
 // in-process runner's, bit for bit.

@@ -1,7 +1,7 @@
 // landsim-trajopt over DDS (docs/trajopt.md): the reply to ship_guidance is the in-process program bit for bit
-// (SPEC §14), and so is the desired trajectory of a run's anthropocentric vehicle (§13) on a runway and on the deck;
-// bad requests get errors naming the field and the service answers on; a short request is answered while a long
-// glideslope capture (SPEC §11) is in flight; `landsim optimize` prints the program.
+// (docs/specification.md §14), and so is the desired trajectory of a run's anthropocentric vehicle (§13) on a runway
+// and on the deck; bad requests get errors naming the field and the service answers on; a short request is answered
+// while a long glideslope capture (docs/specification.md §11) is in flight; `landsim optimize` prints the program.
 #include <signal.h>
 
 #include <cmath>
@@ -131,7 +131,7 @@ TEST_F(Trajopt, MalformedRequestsGetAnErrorNamingTheProblemAndTheServiceAnswersO
 }
 
 TEST_F(Trajopt, AShortRequestIsAnsweredWhileALongCaptureIsInFlight) {
-  // SPEC §11 from H1 on a small grid: a few hundred ms to seconds of gradient iterations on a worker.
+  // docs/specification.md §11 from H1 on a small grid: a few hundred ms to seconds of gradient iterations on a worker.
   const std::string long_id = client_->send(
       make_request("glideslope_capture", {{"intervals", 4}, {"max_iterations", 12}, {"samples", 20}}));
   const Reply quick = client_->call(
@@ -244,8 +244,8 @@ std::vector<std::pair<std::string, double>> desired_trajectory_parameters(int ve
 }
 
 TEST_F(Trajopt, DesiredTrajectoryOverDdsIsTheLibrarysBitForBit) {
-  // SPEC §13, demo.yaml's vehicle 1 on the runway: the pilot's flare and his §11 capture (three solutions, ≈ 5 s),
-  // solved by the service while the test solves it itself.
+  // docs/specification.md §13, demo.yaml's vehicle 1 on the runway: the pilot's flare and his §11 capture (three
+  // solutions, ≈ 5 s), solved by the service while the test solves it itself.
   int iterations = 0;
   auto remote = std::async(std::launch::async, [&] {
     return client_->call(make_request("desired_trajectory", desired_trajectory_parameters(1, Eigen::Vector3d::Zero())),

@@ -52,11 +52,11 @@ function(landsim_library_tool name library)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endfunction()
 
-# SPEC §14: the guidance library. guidance_figures writes the CSV behind docs/img/guidance_*.png.
+# docs/specification.md §14: the guidance library. guidance_figures writes the CSV behind docs/img/guidance_*.png.
 landsim_library_test(test_guidance landsim_guidance guidance/test_table2.cpp guidance/test_landing_on_the_line.cpp
                      guidance/test_brute_force.cpp guidance/test_approach_line.cpp)
 landsim_library_tool(guidance_figures landsim_guidance guidance/write_guidance_figures.cpp)
-# SPEC §9: the pilot models. pilot_identification_report prints the tables of docs/pilot.md.
+# docs/specification.md §9: the pilot models. pilot_identification_report prints the tables of docs/pilot.md.
 landsim_library_test(test_pilot landsim_pilot pilot/test_pure_delay.cpp pilot/test_compensatory_pilot.cpp
                      pilot/test_task_pilots.cpp pilot/test_identification.cpp pilot/synthetic_record.cpp
                      pilot/test_regulator_plan.cpp)

@@ -1,8 +1,9 @@
 #pragma once
-// The sum of a Dryden field's Fourier modes (dryden.cpp, SPEC §3), built once for the baseline x86-64 instruction
-// set and once for AVX2 (dryden_modes_avx2.cpp), the one the machine has chosen at run time. The two give the same
-// bits (issue 14; docs/atmosphere.md "Cost"): the same operations lane by lane, no fused multiply-add in either, and
-// the lanes summed in one fixed order, so a run on a host with AVX2 and one without fly the same turbulence.
+// The sum of a Dryden field's Fourier modes (dryden.cpp, docs/specification.md §3), built once for the baseline x86-64
+// instruction set and once for AVX2 (dryden_modes_avx2.cpp), the one the machine has chosen at run time. The two give
+// the same bits (issue 14; docs/atmosphere.md "Cost"): the same operations lane by lane, no fused multiply-add in
+// either, and the lanes summed in one fixed order, so a run on a host with AVX2 and one without fly the same
+// turbulence.
 #include <Eigen/Core>
 
 namespace landsim::atmosphere::modes {

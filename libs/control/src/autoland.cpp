@@ -69,15 +69,15 @@ Controls Autoland::step(const AutolandMeasurement& m) {
   const Eigen::Vector3d& v = m.ground_velocity;
   const nav::IlsDeviation dev = nav::ils_deviation({x[kXg], x[kYg], x[kZg]}, s_.ils);
   const double ground_speed = std::hypot(v.x(), v.z());
-  const double limit = bank_limit(m.gear_height);  // SPEC §7 F(H)
+  const double limit = bank_limit(m.gear_height);  // docs/specification.md §7 F(H)
   const double bank_cmd =
       std::clamp(lateral_.bank_command({m.t, x[kPsi], dev.z, nav::received_z_rate(v.x(), v.z(), s_.ils), v.x(),
                                         ground_speed, m.airspeed, dev}),
-                 -limit, limit);  // Z from the received course (SPEC §3, [Z])
+                 -limit, limit);  // Z from the received course (docs/specification.md §3, [Z])
   if (mode_ == AutolandMode::kVectoring && lateral_.mode() == LateralMode::kCapture)
     enter(AutolandMode::kLocalizerCapture, m.t);
   // The glideslope is captured from below once the localizer is in its linear zone: when the beam comes down to
-  // the aircraft, or (SPEC §13) where the pilot's capture path begins.
+  // the aircraft, or (docs/specification.md §13) where the pilot's capture path begins.
   const bool capture_due = s_.capture ? x[kXg] >= s_.capture->start() : dev.glideslope >= 0.0;
   if (mode_ == AutolandMode::kLocalizerCapture && std::abs(dev.localizer) < s_.ils.localizer_linear_zone &&
       capture_due)
@@ -92,7 +92,7 @@ Controls Autoland::step(const AutolandMeasurement& m) {
         {m.t, x[kXg], v.x(), x[kYg], m.gear_height, v.y(), dev});
     if (mode_ == AutolandMode::kGlideslopeTrack && vertical_.mode() == VerticalMode::kFlare)
       enter(AutolandMode::kFlare, m.t);
-    if (mode_ == AutolandMode::kFlare) {  // SPEC §10: the flare thrust law, from the throttle at the flare start
+    if (mode_ == AutolandMode::kFlare) {  // docs/specification.md §10: the flare thrust law, from the throttle at the flare start
       if (!flare_throttle_) flare_throttle_ = u[kThrottle];
       u[kThrottle] = flare_throttle(s_.flare, *flare_throttle_, m.gear_height, s_.flare.height, v.y(), flare_idle_);
     }

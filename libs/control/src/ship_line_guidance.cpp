@@ -1,4 +1,5 @@
-// SPEC §14 (last item), [S] (1)–(6), (14), (28), (29): the minimum-time bank program flown against the moving line.
+// docs/specification.md §14 (last item), [S] (1)–(6), (14), (28), (29): the minimum-time bank program flown against the
+// moving line.
 #include "landsim/control/ship_line_guidance.hpp"
 
 #include <algorithm>
@@ -13,7 +14,7 @@ namespace landsim::control {
 namespace {
 
 // A world (Xg, Zg) vector's azimuth in the sense of [S] (28), (29): from Xg towards Zg (clockwise seen from above,
-// Yg up), i.e. −ψ of SPEC §0. Taking Xg as north and Zg as east, it is the seed's azimuth.
+// Yg up), i.e. −ψ of docs/specification.md §0. Taking Xg as north and Zg as east, it is the seed's azimuth.
 double azimuth(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
 // The segment to command `elapsed` seconds into the plan: the last one whose start, less the lead of the bank change

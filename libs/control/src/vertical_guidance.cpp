@@ -29,7 +29,7 @@ double VerticalGuidance::climb_rate_command(const VerticalInput& in) {
     mode_ = VerticalMode::kGlideslope;
     command_rate_ = 0.0;
   }
-  if (mode_ == VerticalMode::kCapture) {  // SPEC §13: the pilot's capture path, in the flare profile's form
+  if (mode_ == VerticalMode::kCapture) {  // docs/specification.md §13: the pilot's capture path, in the flare profile's form
     const CapturePath::Point p = capture_->at(in.x);
     command_rate_ = p.curvature * in.ground_speed * in.ground_speed;  // d²H_path/dt² at constant Ẋg
     return p.slope * in.ground_speed + k_h_ * (p.height - in.height);
@@ -48,7 +48,7 @@ double VerticalGuidance::climb_rate_command(const VerticalInput& in) {
     const double height_error = -range * std::tan(in.ils.glideslope);
     return -in.ground_speed * std::tan(ils_.glideslope_angle) + k_h_ * height_error;
   }
-  if (flare_path_) {  // SPEC §13: the pilot's own flare, in the capture path's form
+  if (flare_path_) {  // docs/specification.md §13: the pilot's own flare, in the capture path's form
     const CapturePath::Point p = flare_path_->at(in.x - x_f_);
     command_rate_ = p.curvature * in.ground_speed * in.ground_speed;
     return p.slope * in.ground_speed + k_h_ * (p.height - in.gear_height);

@@ -1,4 +1,4 @@
-// docs/runtime.md "Liveness": the end of a process of this host from a pidfd (process_watch.hpp).
+// docs/topic-contract.md "Ownership and liveness": the end of a process of this host from a pidfd (process_watch.hpp).
 #include "landsim/dds/process_watch.hpp"
 
 #include <poll.h>

@@ -76,9 +76,9 @@ constexpr const char* kAirBatch = Topic<msg::AirDataBatch>::name;
 constexpr const char* kShipBatch = Topic<msg::ShipStateBatch>::name;
 constexpr const char* kProgress = Topic<msg::Progress>::name;
 
-// The table (DESIGN "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes what"). Every
-// service writes `event` (its ready, and what happens) and reads `step_grant` (the window, and the run's stop):
-// libs/dds's Service has both.
+// The table (docs/architecture.md "The topic contract"; rendered in docs/topic-contract.md "Who reads and writes
+// what"). Every service writes `event` (its ready, and what happens) and reads `step_grant` (the window, and the run's
+// stop): libs/dds's Service has both.
 constexpr Row kTable[] = {
     {Role::orchestrator, W, kGrant, When::always},
     {Role::orchestrator, W, kConfig, When::always},

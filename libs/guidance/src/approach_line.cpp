@@ -1,4 +1,4 @@
-// SPEC §14, [S] (1)–(3), (28), (29).
+// docs/specification.md §14, [S] (1)–(3), (28), (29).
 #include "landsim/guidance/approach_line.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// SPEC §14: the bank program and its characteristic points ([S] §2.2–§2.5).
+// docs/specification.md §14: the bank program and its characteristic points ([S] §2.2–§2.5).
 #include "landsim/guidance/bank_program.hpp"
 
 #include <cmath>

@@ -1,5 +1,6 @@
 #pragma once
-// Internal: the candidate extremals of SPEC §14 ([S] §2.3–§2.5), each for a final right turn (+1); the final
+// Internal: the candidate extremals of docs/specification.md §14 ([S] §2.3–§2.5), each for a final right turn (+1); the
+//   final
 // left turns are the same candidates of the mirrored problem (z, ψ, u_z − w_z, ψ_П → their negatives).
 #include <array>
 #include <optional>

@@ -1,4 +1,4 @@
-// SPEC §14, [S] (6), (12), (15)–(22).
+// docs/specification.md §14, [S] (6), (12), (15)–(22).
 #include "landsim/guidance/lateral_model.hpp"
 
 #include <cmath>

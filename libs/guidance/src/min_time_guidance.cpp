@@ -1,5 +1,5 @@
-// SPEC §14: the global minimum-time program — every candidate of candidates.hpp, both final turn directions,
-// the fastest that meets x_m ≤ x_r (13).
+// docs/specification.md §14: the global minimum-time program — every candidate of candidates.hpp, both final turn
+// directions, the fastest that meets x_m ≤ x_r (13).
 #include "landsim/guidance/min_time_guidance.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// SPEC §14: numerical integration of (6), (12) under a program.
+// docs/specification.md §14: numerical integration of (6), (12) under a program.
 #include "landsim/guidance/program_simulation.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// SPEC §14, [S] Table 1, (24), (27), §2.3–§2.5.
+// docs/specification.md §14, [S] Table 1, (24), (27), §2.3–§2.5.
 #include "landsim/guidance/seed_region_table.hpp"
 
 #include <cmath>

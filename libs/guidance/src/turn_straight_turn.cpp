@@ -1,4 +1,4 @@
-// SPEC §14, [S] §2.4–§2.5: {u1, 0, +1} — a turn onto ψ = ±π/2, the free leg (21)–(23), the final turn.
+// docs/specification.md §14, [S] §2.4–§2.5: {u1, 0, +1} — a turn onto ψ = ±π/2, the free leg (21)–(23), the final turn.
 #include <cmath>
 #include <numbers>
 

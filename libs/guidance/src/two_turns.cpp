@@ -1,4 +1,4 @@
-// SPEC §14, [S] §2.3: {−1, +1} — the switching heading from (25), a 1-D root.
+// docs/specification.md §14, [S] §2.3: {−1, +1} — the switching heading from (25), a 1-D root.
 #include <cmath>
 #include <numbers>
 

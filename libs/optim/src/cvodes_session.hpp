@@ -1,5 +1,6 @@
 #pragma once
-// Internal: the SUNDIALS objects of one CVODES integration (SPEC §1: CVODES for §11–§12), released in reverse
+// Internal: the SUNDIALS objects of one CVODES integration (docs/specification.md §1: CVODES for §11–§12), released in
+//   reverse
 // order, and the small glue between N_Vector and Eigen.
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>

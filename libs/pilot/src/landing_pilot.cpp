@@ -54,7 +54,7 @@ Controls LandingPilot::step(const control::AutolandMeasurement& m) {
   }
   if (flaring_) {
     u[kElevator] = flare_trim_ + flare_.elevator(m.gear_height);
-    if (!flare_throttle_) flare_throttle_ = u[kThrottle];  // SPEC §10: the law starts from the throttle at H_flare
+    if (!flare_throttle_) flare_throttle_ = u[kThrottle];  // docs/specification.md §10: the law starts from the throttle at H_flare
     u[kThrottle] = control::flare_throttle(s_.flare_law, *flare_throttle_, m.gear_height, s_.flare_law.height,
                                            m.ground_velocity.y(), flare_idle_);
   } else {

@@ -13,7 +13,7 @@ bool inside(double v, const Range& r) { return std::isfinite(v) && v >= r.min &&
 void check(double v, const Range& r, std::string_view task, std::string_view name, std::string_view unit) {
   if (inside(v, r)) return;
   std::ostringstream s;
-  s << task << ": " << name << " = " << v << unit << " is outside " << r.min << "…" << r.max << unit << " (SPEC §9)";
+  s << task << ": " << name << " = " << v << unit << " is outside " << r.min << "…" << r.max << unit << " (docs/specification.md §9)";
   throw std::invalid_argument(s.str());
 }
 

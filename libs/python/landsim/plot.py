@@ -15,7 +15,7 @@ def glideslope_of(run, default=3.0):
 
 def draw_views(side, top, run, glideslope_deg):
     """Every vehicle's side view against the glideslope (through the aim point, X = 0 at the runway's height,
-    SPEC §3) and top view against the localizer, one line a vehicle."""
+    docs/specification.md §3) and top view against the localizer, one line a vehicle."""
     x_min = 0.0
     for v in run.vehicles.values():
         side.plot(v.frames["Xg"], v.frames["Yg"], label=v.name)

@@ -127,7 +127,7 @@ def figures(run, out):
         runway.axvline(t0, color="k", lw=1, label="threshold")
         runway.set(xlabel="X, m", ylabel="Z, m", xlim=(t0 - 200, t0 + 1500), ylim=(-60, 60))
         _finish(fig, [runway], os.path.join(out, "report_touchdown.png"))
-        made.append(("report_touchdown.png", "Touchdown points on the runway with the tolerance box (SPEC §15)."))
+        made.append(("report_touchdown.png", "Touchdown points on the runway with the tolerance box (docs/specification.md §15)."))
     return made
 
 

@@ -44,7 +44,8 @@ control::AutopilotDesign design_at(const Scenario& s, const Vehicle& v, const St
   return control::design_autopilot(airframe::jacobians(f.x0, f.u0, f.air, s.aircraft, s.config(v), s.model), f.x0);
 }
 
-// The autoland as the scenario sets it, with an anthropocentric vehicle's desired trajectory (SPEC §13).
+// The autoland as the scenario sets it, with an anthropocentric vehicle's desired trajectory (docs/specification.md
+// §13).
 struct AutolandPlan {
   control::AutopilotDesign design;
   control::AutolandSettings settings;
@@ -93,7 +94,7 @@ class HoldsFlight final : public AutomaticMode {  // docs/autopilot-holds.md
   control::Holds holds_;
 };
 
-class RunwayAutoland final : public AutomaticMode {  // SPEC §5–§7
+class RunwayAutoland final : public AutomaticMode {  // docs/specification.md §5–§7
  public:
   RunwayAutoland(const Scenario& s, const Vehicle& v, const StartOfFlight& f, const AutolandPlan& p)
       : s_(s), v_(v), autoland_(p.design, p.settings, f.u0, p.ny_trim, s.frame) {}
@@ -107,7 +108,7 @@ class RunwayAutoland final : public AutomaticMode {  // SPEC §5–§7
   control::Autoland autoland_;
 };
 
-// SPEC §14: level flight onto the moving line by the minimum-time bank program, from the ship's topic.
+// docs/specification.md §14: level flight onto the moving line by the minimum-time bank program, from the ship's topic.
 class ShipLineApproach : public AutomaticMode {
  public:
   ShipLineApproach(const Scenario& s, const Vehicle& v, const StartOfFlight& f, const control::RollRatePlant& roll)

@@ -13,8 +13,8 @@ namespace {
 constexpr double kMaxSeed = 9007199254740992.0;  // 2^53
 constexpr long kMaxRuns = 10000000;
 
-// "5 m/s" → 5, "m/s": the number and the unit as written (a unit of SPEC §0; the scenario checks that it is the
-// dispersed key's).
+// "5 m/s" → 5, "m/s": the number and the unit as written (a unit of docs/specification.md §0; the scenario checks that
+// it is the dispersed key's).
 NumberAndUnit number_with_unit(Fields& f, const std::string& key) {
   const std::string text = f.text(key);
   const auto n = split_quantity(text);

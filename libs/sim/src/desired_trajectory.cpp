@@ -76,11 +76,11 @@ PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead
   level.environment.density = s.atmosphere.density_model;
   PilotCapture c;
   c.lead = lead;
-  // SPEC §11 with the identified criterion, the deviations measured from the autoland's own ILS.
+  // docs/specification.md §11 with the identified criterion, the deviations measured from the autoland's own ILS.
   c.problem = pilot_capture_problem(s, v, airframe::trim(aircraft, configuration, level, s.model).x, a.ils);
   c.solution = solve_pilot_capture(c.problem, progress);
   if (c.solution.status != optim::GradientStatus::kConverged)
-    throw std::runtime_error(v.name + ": the pilot's glideslope capture (SPEC §11) did not converge in " +
+    throw std::runtime_error(v.name + ": the pilot's glideslope capture (docs/specification.md §11) did not converge in " +
                              std::to_string(c.solution.history.size() - 1) + " iterations");
   // His path, sampled every 0.1 s: height and slope Ẏg/Ẋg of the centre of mass over Xg.
   for (const auto& p : optim::simulate_capture(c.problem, c.solution.theta, 300)) {
@@ -114,7 +114,7 @@ PilotCapture anthropocentric_capture(const Scenario& s, const Vehicle& v, const 
 DesiredTrajectory desired_trajectory(const Scenario& s, const Vehicle& v, const CaptureProgress& progress) {
   if (!v.anthropocentric)
     throw std::invalid_argument(v.name + ": its autoland flies no desired trajectory of the pilot's (not "
-                                "'desired_trajectory: anthropocentric', SPEC §13)");
+                                "'desired_trajectory: anthropocentric', docs/specification.md §13)");
   DesiredTrajectory d;
   const PilotFlare flare = anthropocentric_flare(s, v);
   d.flare = flare.law;

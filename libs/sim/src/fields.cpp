@@ -183,9 +183,9 @@ std::size_t invalid_utf8(const std::string& s) {
   return std::string::npos;
 }
 
-// What yaml-cpp's tree hides (DESIGN "Behaviour under trouble": refused, never guessed): a key given twice in one
-// mapping (yaml-cpp keeps both and a lookup finds the first), a key that is not a plain word, text that is not
-// UTF-8 — found on the parser's events, which see every key once (an alias is not expanded, so no cycle and no
+// What yaml-cpp's tree hides (docs/architecture.md "Behaviour under trouble": refused, never guessed): a key given
+// twice in one mapping (yaml-cpp keeps both and a lookup finds the first), a key that is not a plain word, text that is
+// not UTF-8 — found on the parser's events, which see every key once (an alias is not expanded, so no cycle and no
 // blow-up), each with its line and the field's path as Fields names it.
 class KeyCheck : public YAML::EventHandler {
  public:

@@ -13,7 +13,7 @@ PilotControls::PilotControls(const Scenario& s, const Vehicle& v, RegulatorSolve
     : s_(s), v_(v), regulator_(std::move(regulator)), flying_(!v.autoland && !v.autopilot) {}
 
 Controls PilotControls::step(const ControlInputs& in) {
-  if (!pilot_) {  // his trims along the glideslope (SPEC §9's δB_trim(θ = −3°)), in the nominal air of his landing
+  if (!pilot_) {  // his trims along the glideslope (docs/specification.md §9's δB_trim(θ = −3°)), in the nominal air of his landing
     const Vehicle flown = as_flown(v_, in);
     pilot::GlideslopeTrim elevator;
     for (double h : {0.0, 150.0, 300.0, 600.0, 1200.0})

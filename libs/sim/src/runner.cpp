@@ -54,7 +54,7 @@ namespace {
 
 // One vehicle's lockstep loop body, frame by frame: the roles' step functions in the order of the distributed
 // frame — the plant's arbitration and state k, the atmosphere's air and the ship at k, the autopilot's and the
-// pilot's controls of k, the plant's frame k (DESIGN data flow).
+// pilot's controls of k, the plant's frame k (docs/architecture.md "Processes and data flow").
 struct VehicleRun {
   const Scenario& s;
   const Vehicle& v;

@@ -30,7 +30,8 @@ std::string number_text(double v) {
 }
 
 // A speed flown or held (a trim, an autopilot's, an autoland's, the pilot's, the ship approach's) lies in the
-// aircraft file's validity range: beyond it the airframe's data mean nothing (SPEC §1, docs/aircraft-file.md).
+// aircraft file's validity range: beyond it the airframe's data mean nothing (docs/specification.md §1,
+// docs/aircraft-file.md).
 double airspeed_in_envelope(Fields& f, const std::string& key, const airframe::Aircraft& ac) {
   const double v = f.quantity(key, Dimension::kSpeed);
   const auto& e = ac.validity;
@@ -175,8 +176,8 @@ control::FlareThrust read_flare_thrust(Fields& f) {
                        : control::FlareThrust::kR2;
 }
 
-// The automatic landing of SPEC §5–§7 (docs/scenario-file.md): the vectoring heading relative to the runway, the
-// altitude held until the glideslope, the approach speed, the flare height.
+// The automatic landing of docs/specification.md §5–§7 (docs/scenario-file.md): the vectoring heading relative to the
+// runway, the altitude held until the glideslope, the approach speed, the flare height.
 control::AutolandSettings read_autoland(Fields a, const airframe::Aircraft& ac) {
   control::AutolandSettings s;
   s.vectoring_heading = a.quantity("vectoring_heading", Dimension::kAngle);
@@ -189,7 +190,8 @@ control::AutolandSettings read_autoland(Fields a, const airframe::Aircraft& ac) 
   return s;
 }
 
-// A compensatory pilot model (SPEC §9): T_D, T1, the reaction delay, the gain (rad per m, given as a number).
+// A compensatory pilot model (docs/specification.md §9): T_D, T1, the reaction delay, the gain (rad per m, given as a
+// number).
 pilot::CompensatoryParameters read_compensatory(Fields f, const pilot::ParameterRanges& ranges, const char* task,
                                                 pilot::CompensatoryParameters p) {
   p.td = f.has("T_D") ? f.positive("T_D", Dimension::kTime) : p.td;
@@ -206,7 +208,8 @@ pilot::CompensatoryParameters read_compensatory(Fields f, const pilot::Parameter
 }
 
 
-// The modelled pilot (SPEC §9, §10; docs/pilot-landing.md): every key optional, defaults in PilotSettings.
+// The modelled pilot (docs/specification.md §9, §10; docs/pilot-landing.md): every key optional, defaults in
+// PilotSettings.
 pilot::PilotSettings read_pilot(Fields f, const airframe::Aircraft& ac) {
   pilot::PilotSettings p;
   if (f.has("glideslope"))
@@ -311,7 +314,7 @@ std::optional<ship::ShipParameters> read_ship(Fields f) {
   return p;
 }
 
-// SPEC §15 (docs/touchdown.md): any tolerance given replaces its default.
+// docs/specification.md §15 (docs/touchdown.md): any tolerance given replaces its default.
 TouchdownTolerances read_tolerances(Fields f) {
   TouchdownTolerances t;
   const auto positive_or = [&](const char* key, Dimension d, double fallback) {
@@ -539,7 +542,7 @@ Scenario read_scenario(Fields root) {
   if (root.has("tolerances")) {
     s.tolerances = read_tolerances(root.child("tolerances"));
   } else {
-    for (const auto& v : s.vehicles)  // SPEC §15's defaults are a runway's; a deck's size is the scenario's to say
+    for (const auto& v : s.vehicles)  // docs/specification.md §15's defaults are a runway's; a deck's size is the scenario's to say
       if (v.lands_on_deck())
         throw root.error("tolerances", "'" + v.name + "' lands on the deck: give the deck's touchdown tolerances (docs/ship-landing.md)");
   }

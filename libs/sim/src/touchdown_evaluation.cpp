@@ -36,7 +36,7 @@ std::vector<std::string> touchdown_causes(const TouchdownReport& r, double appro
   const int flare_limits = !r.within.sink + !r.within.not_long + !r.within.not_short;
   if (pilots_flare_in_turbulence && flare_limits > 0) {
     causes.push_back(
-        "why: the pilot flew his own flare in turbulence — [A]'s law (SPEC §10) takes the elevator from the height "
+        "why: the pilot flew his own flare in turbulence — [A]'s law (docs/specification.md §10) takes the elevator from the height "
         "below H_flare, with no sink-rate term but its lead T1, and over the seed's ranges it lands within in about "
         "half the draws of light turbulence (docs/pilot-landing.md \"A takeover in the weather\")");
     explained += flare_limits;
@@ -84,7 +84,8 @@ TouchdownReport evaluate_touchdown(const Sample& s, const TouchdownTolerances& t
 
 void ApproachMonitor::add(const Sample& s) {
   // The final approach begins where the glideslope is captured: the first frame within a tenth of its linear zone
-  // (SPEC §3) or across it. What comes before — vectoring, localizer capture, the ship approach — is not counted.
+  // (docs/specification.md §3) or across it. What comes before — vectoring, localizer capture, the ship approach — is
+  // not counted.
   const double deviation = nav::ils_deviation({s.x[kXg], s.x[kYg], s.x[kZg]}, ils_).glideslope;
   const bool crossed = last_glideslope_ && (deviation > 0) != (*last_glideslope_ > 0);
   last_glideslope_ = deviation;

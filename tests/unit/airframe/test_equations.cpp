@@ -1,4 +1,5 @@
-// The equations of [A] §2 with the corrections of SPEC §1, the gyroscopic switch, sign conventions, touchdown.
+// The equations of [A] §2 with the corrections of docs/specification.md §1, the gyroscopic switch, sign conventions,
+// touchdown.
 #include <gtest/gtest.h>
 
 #include "airframe/b747_fixture.hpp"
@@ -55,7 +56,8 @@ TEST(Equations, GyroscopicTermsAreTheFullEulerEquations) {
 }
 
 TEST(Equations, TranslationalEquationsWithTheCorrectedSigns) {
-  // V̇ = F/m − ω×V + Rᵀ·(0, −g, 0): in particular V̇z1 = Z1/m − ωx1·Vy1 + ωy1·Vx1 + g·cosϑ·sinγ (SPEC §1).
+  // V̇ = F/m − ω×V + Rᵀ·(0, −g, 0): in particular V̇z1 = Z1/m − ωx1·Vy1 + ωy1·Vx1 + g·cosϑ·sinγ (docs/specification.md
+  // §1).
   const auto& ac = b747();
   const State x = rotating_state();
   const auto e = evaluate<double>(x, some_controls(), {}, ac, ac.configuration("approach_flaps20"));

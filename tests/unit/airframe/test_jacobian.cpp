@@ -1,4 +1,4 @@
-// Exact Jacobians (AutoDiff) against central finite differences (SPEC §1).
+// Exact Jacobians (AutoDiff) against central finite differences (docs/specification.md §1).
 #include <gtest/gtest.h>
 
 #include "airframe/b747_fixture.hpp"

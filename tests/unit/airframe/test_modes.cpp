@@ -1,4 +1,5 @@
-// Modes of the numerical linearization against the modes of the published linear derivatives (SPEC §1: 5 %).
+// Modes of the numerical linearization against the modes of the published linear derivatives (docs/specification.md §1:
+// 5 %).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Trim at the published flight conditions (SPEC §1 validation): α, CL, CD within 2 % of NASA CR-2144.
+// Trim at the published flight conditions (docs/specification.md §1 validation): α, CL, CD within 2 % of NASA CR-2144.
 #include <gtest/gtest.h>
 
 #include "airframe/b747_fixture.hpp"
@@ -50,8 +50,8 @@ TEST_P(PublishedTrim, WithTheDataSetsOwnThrustAssumptionTheResidualIsThePrintedR
   EXPECT_NEAR(t.drag_coefficient / c.cd, 1.0, 0.005) << "CD " << t.drag_coefficient;
 }
 
-// Condition 2 (the approach) meets the 2 % of SPEC §1 on α too; condition 1 (landing: CD 0.263, so 2.6 times
-// the thrust) misses it by the thrust's normal component, 2.5 %: shown here, explained in the docs.
+// Condition 2 (the approach) meets the 2 % of docs/specification.md §1 on α too; condition 1 (landing: CD 0.263, so 2.6
+// times the thrust) misses it by the thrust's normal component, 2.5 %: shown here, explained in the docs.
 INSTANTIATE_TEST_SUITE_P(B747, PublishedTrim,
                          ::testing::Values(Case{"approach_flaps20", &published::kCondition2, 0.02},
                                            Case{"landing_flaps30", &published::kCondition1, 0.03}),

@@ -1,4 +1,4 @@
-// Density laws (SPEC §1, §2).
+// Density laws (docs/specification.md §1, §2).
 #include <gtest/gtest.h>
 
 #include "landsim/atmosphere/density.hpp"

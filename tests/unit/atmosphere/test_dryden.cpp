@@ -1,4 +1,4 @@
-// Dryden turbulence as a shared frozen field (SPEC §2; MIL-F-8785C).
+// Dryden turbulence as a shared frozen field (docs/specification.md §2; MIL-F-8785C).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Mean wind, shear and 1 − cos gusts (SPEC §2).
+// Mean wind, shear and 1 − cos gusts (docs/specification.md §2).
 #include <gtest/gtest.h>
 
 #include "landsim/atmosphere/wind_field.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The start of every flight test of the designed loops: the shipped B747 trimmed as asked, the autopilot designed
 // from its linearization there (libs/control/aircraft_design), the plant at a 10 ms frame, the trim's ny; and the
-// lateral flight on a bank command (BankFlight) with the roll extremes of SPEC §7 (RollExtremes).
+// lateral flight on a bank command (BankFlight) with the roll extremes of docs/specification.md §7 (RollExtremes).
 #include <algorithm>
 #include <cmath>
 
@@ -40,9 +40,10 @@ struct DesignedFlight {
   }
 };
 
-// Flying a bank command (SPEC §6, §7): the holds keep the height and the airspeed and damp the yaw, the [R] roll
-// channel flies the bank within the roll limits, the rudder takes the sideslip out of the turn (turn_coordination).
-// The library's BankFlight for a designed flight: controls from the state and the right-hand side's outputs.
+// Flying a bank command (docs/specification.md §6, §7): the holds keep the height and the airspeed and damp the yaw,
+// the [R] roll channel flies the bank within the roll limits, the rudder takes the sideslip out of the turn
+// (turn_coordination). The library's BankFlight for a designed flight: controls from the state and the right-hand
+// side's outputs.
 class BankFlight {
  public:
   BankFlight(const DesignedFlight& f, double height, double airspeed)
@@ -57,7 +58,7 @@ class BankFlight {
   landsim::control::BankFlight flight_;
 };
 
-// The largest |γ|, |ωx| and |ω̇x| of a flight (SPEC §7's limits), one frame at a time.
+// The largest |γ|, |ωx| and |ω̇x| of a flight (docs/specification.md §7's limits), one frame at a time.
 struct RollExtremes {
   double max_bank = 0, max_roll_rate = 0, max_roll_acc = 0;
   void add(const landsim::State& x) {

@@ -1,4 +1,4 @@
-// SPEC §5, §6: the loops of [L] and [R] designed for the B747 at the approach condition (NASA CR-2144
+// docs/specification.md §5, §6: the loops of [L] and [R] designed for the B747 at the approach condition (NASA CR-2144
 // condition 2): the identified dynamics agree with the full linearization's modes, and every closed loop is Hurwitz.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// SPEC §7, [Z]: localizer capture flown on the nonlinear B747 — vectoring at 30…115° from 10 and 15 km, turn start
-// from Zзад, capture law through the roll channel — calm and with a 10 m/s crosswind, with and without the crosswind
-// lead Zупр; and the εk-only start of [Z]. With LANDSIM_CAPTURES_CSV set, every flight's track is appended to that file
-// (docs/tools/plot_captures.py draws the top view; `make docs-plots`).
+// docs/specification.md §7, [Z]: localizer capture flown on the nonlinear B747 — vectoring at 30…115° from 10 and 15
+// km, turn start from Zзад, capture law through the roll channel — calm and with a 10 m/s crosswind, with and without
+// the crosswind lead Zупр; and the εk-only start of [Z]. With LANDSIM_CAPTURES_CSV set, every flight's track is
+// appended to that file (docs/tools/plot_captures.py draws the top view; `make docs-plots`).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,7 +120,7 @@ TEST(LocalizerCapture, FromZWithinTheLimitsAtEveryInterceptAngle) {
     const Capture c = fly(f);
     ASSERT_TRUE(c.turned);
     if (f.crosswind == 0.0) {
-      EXPECT_LE(c.overshoot_ddm, 0.1) << f.intercept_deg;  // SPEC §7, calm air
+      EXPECT_LE(c.overshoot_ddm, 0.1) << f.intercept_deg;  // docs/specification.md §7, calm air
     }
     EXPECT_LE(c.max_bank, 30 * kDeg * 1.02) << f.intercept_deg;
     EXPECT_LE(c.max_roll_rate, 6 * kDeg * 1.05) << f.intercept_deg;

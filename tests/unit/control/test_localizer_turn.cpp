@@ -1,4 +1,4 @@
-// SPEC §7, [Z]: the turn-start formula, read and checked against the turn geometry.
+// docs/specification.md §7, [Z]: the turn-start formula, read and checked against the turn geometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,9 +32,9 @@ TEST(LocalizerTurn, KinematicTurnTendsToTheCircleAndGrowsWithTheRollIn) {
 }
 
 // The comparison docs/autopilot-design.md tabulates: our reading of Zзад against the offset a turn at 30° bank,
-// rolled in and out at the 6°/s limit of SPEC §7, needs. The reading starts the turn 6–25 % earlier than the
-// geometry needs from 60° up (the capture mode then finishes inside the linear zone), within 7 % at 45° (70, 80 m/s),
-// and 6–41 % later at 30°.
+// rolled in and out at the 6°/s limit of docs/specification.md §7, needs. The reading starts the turn 6–25 % earlier
+// than the geometry needs from 60° up (the capture mode then finishes inside the linear zone), within 7 % at 45° (70,
+// 80 m/s), and 6–41 % later at 30°.
 TEST(LocalizerTurn, ReadingAgainstTheGeometry) {
   for (double v : {70.0, 80.0, 90.0})
     for (double a : {30.0, 45.0, 60.0, 90.0, 115.0}) {

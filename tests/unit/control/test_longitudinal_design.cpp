@@ -1,4 +1,4 @@
-// SPEC §5, [L]: the published numbers of the trajectory autopilot's analytic design.
+// docs/specification.md §5, [L]: the published numbers of the trajectory autopilot's analytic design.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// SPEC §6, §7: the roll channel designed for the B747 flying the nonlinear aircraft: a 25° bank command from wings
-// level (static loop with the shaped reference, then the integral loop by [R] (31), bumpless), and back.
+// docs/specification.md §6, §7: the roll channel designed for the B747 flying the nonlinear aircraft: a 25° bank
+// command from wings level (static loop with the shaped reference, then the integral loop by [R] (31), bumpless), and
+// back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,6 +64,6 @@ TEST(RollChannel, BankCaptureOnTheNonlinearAircraftWithinTheLimits) {
   EXPECT_LT(peak - 25 * kDeg, 0.5 * kDeg);       // ≈ 1 % of the step, as [R] Fig. 5
   EXPECT_GT(switch_time, 0.0);                    // the integral loop took over
   EXPECT_LT(jump_at_switch, 0.05 * kDeg);         // bumpless
-  EXPECT_LT(max_rate, 6.0 * kDeg * 1.05);         // SPEC §7 limits, 5 % for the loop's tracking
+  EXPECT_LT(max_rate, 6.0 * kDeg * 1.05);         // docs/specification.md §7 limits, 5 % for the loop's tracking
   EXPECT_LT(max_acc, 3.0 * kDeg * 1.5);
 }

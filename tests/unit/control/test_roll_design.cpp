@@ -1,4 +1,4 @@
-// SPEC §6, [R]: the roll channel's analytic design with k_ωx = 0.51, T_ωx = 0.67 s ([R] (12)).
+// docs/specification.md §6, [R]: the roll channel's analytic design with k_ωx = 0.51, T_ωx = 0.67 s ([R] (12)).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,9 +1,10 @@
-// SPEC §14 (last item), [S] Fig. 7: the nonlinear B747 (approach_flaps20, 80 m/s, level at 300 m by the holds, turns
-// coordinated, the [R] roll channel within the SPEC §7 limits) flies the minimum-time bank program of libs/guidance
-// onto the final-approach line of a moving ship (control/ship_line_guidance), re-planned every second, the final turn
-// flown closed loop and its roll-out handed over to the linear line-tracking law. The initial states are the six of [S] Table 2 (z0, ψ0 normalised
-// by (5) at our V) under the seed's ship and wind, and two in calm air behind a faster ship. With
-// LANDSIM_SHIP_GUIDANCE_CSV set, the flown and the predicted tracks go to that file (docs/tools/plot_ship_guidance.py).
+// docs/specification.md §14 (last item), [S] Fig. 7: the nonlinear B747 (approach_flaps20, 80 m/s, level at 300 m by
+// the holds, turns coordinated, the [R] roll channel within the docs/specification.md §7 limits) flies the minimum-time
+// bank program of libs/guidance onto the final-approach line of a moving ship (control/ship_line_guidance), re-planned
+// every second, the final turn flown closed loop and its roll-out handed over to the linear line-tracking law. The
+// initial states are the six of [S] Table 2 (z0, ψ0 normalised by (5) at our V) under the seed's ship and wind, and two
+// in calm air behind a faster ship. With LANDSIM_SHIP_GUIDANCE_CSV set, the flown and the predicted tracks go to that
+// file (docs/tools/plot_ship_guidance.py).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,7 +25,7 @@ using namespace landsim;
 namespace {
 constexpr double kDeg = units::kDeg;
 constexpr double kAirspeed = 80, kHeight = 300;
-constexpr double kBankLimit = 30 * kDeg;                    // γ0: SPEC §7 above 100 m (the seed: 35°)
+constexpr double kBankLimit = 30 * kDeg;                    // γ0: docs/specification.md §7 above 100 m (the seed: 35°)
 constexpr double kLateralTolerance = 15, kHeadingTolerance = 2 * kDeg;  // "on the line"
 constexpr double kHold = 90;                                // s flown after the analytic end
 // The flown time (until |Z| < 15 m and |Δψ| < 2° for good) against the analytic minimum at γ0: the roll channel
@@ -63,7 +64,7 @@ struct Result {
 Eigen::Vector2d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.z()}; }
 
 ship::ShipParameters ship_of(const World& w) {
-  ship::ShipParameters p;  // ψ of SPEC §0 is positive to the left: the negative of an azimuth
+  ship::ShipParameters p;  // ψ of docs/specification.md §0 is positive to the left: the negative of an azimuth
   p.course = -w.ship_course * kDeg;
   p.drift = -w.ship_drift * kDeg;
   p.speed = w.ship_speed;

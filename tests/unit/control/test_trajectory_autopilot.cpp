@@ -1,8 +1,8 @@
-// SPEC §5: the loops designed for the B747 (libs/control/aircraft_design) flying the nonlinear aircraft: a height
-// step in still air, speed held by the autothrottle of the holds. The linear design predicts 5.2 % overshoot;
-// the nonlinear aircraft gives 9.5 % (docs/autopilot-design.md, "Flown"): asserted below 12 %. With the throttle
-// frozen it gives the linear design's overshoot: the difference is the autothrottle's thrust, which the ny/Vy/H
-// design (speed constant, thrust not an input) does not model.
+// docs/specification.md §5: the loops designed for the B747 (libs/control/aircraft_design) flying the nonlinear
+// aircraft: a height step in still air, speed held by the autothrottle of the holds. The linear design predicts 5.2 %
+// overshoot; the nonlinear aircraft gives 9.5 % (docs/autopilot-design.md, "Flown"): asserted below 12 %. With the
+// throttle frozen it gives the linear design's overshoot: the difference is the autothrottle's thrust, which the
+// ny/Vy/H design (speed constant, thrust not an input) does not model.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,5 +1,6 @@
-// SPEC §5: the designed loops fly the nonlinear B747 down the glideslope and through a flare to touchdown:
-// the vertical guidance (libs/control/vertical_guidance) feeding the trajectory autopilot's Vy loop, still air.
+// docs/specification.md §5: the designed loops fly the nonlinear B747 down the glideslope and through a flare to
+// touchdown: the vertical guidance (libs/control/vertical_guidance) feeding the trajectory autopilot's Vy loop, still
+// air.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,15 +70,15 @@ TEST(VerticalGuidance, GlideslopeAndFlareToTouchdownOnTheNonlinearAircraft) {
               "X = %.0f m, sink %.2f m/s, pitch %.2f deg, airspeed %.1f m/s\n",
               worst_track, *guidance.flare_start(), time, x[kXg], sink, x[kTheta] / kDeg, e.airspeed);
   EXPECT_LT(worst_track, 1.0);
-  EXPECT_LT(sink, 1.5);               // well inside the structural 3.05 m/s (SPEC §15)
+  EXPECT_LT(sink, 1.5);               // well inside the structural 3.05 m/s (docs/specification.md §15)
   EXPECT_GT(sink, 0.2);               // no floating
   EXPECT_GT(x[kXg], -100.0);          // not short of the aim point's zone
   EXPECT_LT(x[kXg], 700.0);           // nor long
   EXPECT_GT(x[kTheta], 0.0);          // main gear first
 }
 
-// SPEC §13: the capture path's interpolation and the capture mode's command, Vy = (dH/dXg)·Ẋg + k_H (H_path − H),
-// with d²H/dXg²·Ẋg² as the command rate, until the path's end; then the glideslope law.
+// docs/specification.md §13: the capture path's interpolation and the capture mode's command, Vy = (dH/dXg)·Ẋg + k_H
+// (H_path − H), with d²H/dXg²·Ẋg² as the command rate, until the path's end; then the glideslope law.
 TEST(VerticalGuidance, CapturePathModeFliesThePathThenTheGlideslope) {
   const control::CapturePath path{{-1000, -900, -800}, {450, 448, 443}, {0.0, -0.03, -0.05}};
   const auto mid = path.at(-950);

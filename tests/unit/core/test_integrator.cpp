@@ -1,4 +1,4 @@
-// FixedStepIntegrator (SPEC §1): the classical RK4 step at a fixed step, by hand or by ARKode ERKStep.
+// FixedStepIntegrator (docs/specification.md §1): the classical RK4 step at a fixed step, by hand or by ARKode ERKStep.
 #include <gtest/gtest.h>
 
 #include <algorithm>

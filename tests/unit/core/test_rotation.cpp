@@ -1,4 +1,4 @@
-// Body → earth rotation read off [A] §2's kinematic equations (SPEC §1).
+// Body → earth rotation read off [A] §2's kinematic equations (docs/specification.md §1).
 #include <gtest/gtest.h>
 
 #include "landsim/core/rotation.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // [S] §3: the numerical example of Table 2 — ship NNE (course 22.5°, drift 10°) at 20 kt, line 45° off the ship's
-// centreline (A_П = 67.5°), wind 10 m/s blowing to 135°, W'_П = 300 km/h, γ0 = 35° (printed "350°", SPEC §14).
+// centreline (A_П = 67.5°), wind 10 m/s blowing to 135°, W'_П = 300 km/h, γ0 = 35° (printed "350°",
+// docs/specification.md §14).
 #include <numbers>
 
 #include "landsim/core/units.hpp"

@@ -1,4 +1,4 @@
-// SPEC §14, [S] (2), (3), (28), (29): the seed's printed components of the ship and wind on the line.
+// docs/specification.md §14, [S] (2), (3), (28), (29): the seed's printed components of the ship and wind on the line.
 #include <gtest/gtest.h>
 
 #include "landsim/core/units.hpp"

@@ -1,4 +1,5 @@
-// SPEC §14: the analytic program against an independent brute-force search on 1000 random initial states.
+// docs/specification.md §14: the analytic program against an independent brute-force search on 1000 random initial
+// states.
 //
 // The search knows nothing of the maximum principle: it flies every three-segment program (s1, s2, s3) with
 // s1 ≠ s2 ≠ s3, s ∈ {−1, 0, +1} (the two-segment ones are its rows with t1 = 0; (+1, −1, +1) is a three-turn

@@ -1,5 +1,5 @@
-// SPEC §14: the model (6), (12) integrated numerically (RK4, step 5e-3) under the analytic program ends on the
-// line: |z| ≤ 1e-8, heading error (mod 2π) ≤ 1e-9, x within 1e-8 of x_m — then stays there wings level.
+// docs/specification.md §14: the model (6), (12) integrated numerically (RK4, step 5e-3) under the analytic program
+// ends on the line: |z| ≤ 1e-8, heading error (mod 2π) ≤ 1e-9, x within 1e-8 of x_m — then stays there wings level.
 #include <gtest/gtest.h>
 
 #include <cmath>

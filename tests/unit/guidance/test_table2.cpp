@@ -1,5 +1,5 @@
-// SPEC §14: [S] Table 2 reproduced, misprints corrected (example 2: z0 = +1; example 4: ψ+− = +1.073 and the
-// structure {+1, −1}; example 6: the region Ω−0−). Our inputs are the seed's unrounded ones (seed_example.hpp);
+// docs/specification.md §14: [S] Table 2 reproduced, misprints corrected (example 2: z0 = +1; example 4: ψ+− = +1.073
+// and the structure {+1, −1}; example 6: the region Ω−0−). Our inputs are the seed's unrounded ones (seed_example.hpp);
 // the paper computed with rounded ones (V = 89.2 m/s, ψ_П = −9.8°, three-digit normalised factors), and our
 // values differ from the printed ones by at most 0.0046: tolerances 0.005 on τ, z, x and 0.001 rad on ψ.
 #include <gtest/gtest.h>

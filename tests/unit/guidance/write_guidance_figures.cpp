@@ -1,6 +1,6 @@
-// SPEC §14: writes the CSV behind docs/img/guidance_*.png (docs/tools/plot_guidance.py): the six examples of
-// [S] Table 2 flown under the table's program and under the global one (Figs. 3–6), the phase plane of initial
-// states with the table's region and the global structure (Fig. 2), and example 5 on the ground with the ship
+// docs/specification.md §14: writes the CSV behind docs/img/guidance_*.png (docs/tools/plot_guidance.py): the six
+// examples of [S] Table 2 flown under the table's program and under the global one (Figs. 3–6), the phase plane of
+// initial states with the table's region and the global structure (Fig. 2), and example 5 on the ground with the ship
 // (Fig. 7). Usage: guidance_figures OUT_DIR
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-// SPEC §3: ILS deviations, DDM and Z.
+// docs/specification.md §3: ILS deviations, DDM and Z.
 #include <gtest/gtest.h>
 
 #include <cmath>

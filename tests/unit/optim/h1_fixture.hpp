@@ -1,5 +1,5 @@
 #pragma once
-// The B747-100 of deploy/aircraft and the seed's point H1 ([A] Table 1, SPEC §11) for the optim tests.
+// The B747-100 of deploy/aircraft and the seed's point H1 ([A] Table 1, docs/specification.md §11) for the optim tests.
 #include <chrono>
 
 #include "airframe/b747_fixture.hpp"
@@ -31,9 +31,9 @@ struct SolvedCapture {
   double seconds;
 };
 
-// tight: the synthetic pilot of SPEC §12. (8) measures the first-order residual itself, so it is solved to a tight
-// one (1e-10 of its start), with rtol 1e-12: the integration noise (~rtol·J) sets the floor where the line
-// search stops.
+// tight: the synthetic pilot of docs/specification.md §12. (8) measures the first-order residual itself, so it is
+// solved to a tight one (1e-10 of its start), with rtol 1e-12: the integration noise (~rtol·J) sets the floor where the
+// line search stops.
 inline SolvedCapture solve_h1_capture(bool tight) {
   using namespace landsim::optim;
   SolvedCapture out{h1_problem(30.0, 10), {}, {}, 0};
@@ -55,7 +55,7 @@ inline SolvedCapture solve_h1_capture(bool tight) {
   return out;
 }
 
-// The record of a capture for SPEC §12: `samples` + 1 equally spaced samples of simulate_capture.
+// The record of a capture for docs/specification.md §12: `samples` + 1 equally spaced samples of simulate_capture.
 inline landsim::optim::InverseProblem record_of(const landsim::optim::CaptureProblem& p, const Eigen::VectorXd& theta, int samples) {
   landsim::optim::InverseProblem ip;
   ip.aircraft = p.aircraft;

@@ -1,5 +1,5 @@
-// SPEC §11: the CVODES adjoint gradients of J and of each Ψ_i in the control parameters (and a free terminal time)
-// equal central finite differences (relative error ≤ 1e-5).
+// docs/specification.md §11: the CVODES adjoint gradients of J and of each Ψ_i in the control parameters (and a free
+// terminal time) equal central finite differences (relative error ≤ 1e-5).
 #include <gtest/gtest.h>
 
 #include <iostream>

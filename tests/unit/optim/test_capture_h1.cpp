@@ -1,5 +1,5 @@
-// SPEC §11: the glideslope capture from [A] Table 1 point H1 with the seed's weights (k3 read as |k3|):
-// J decreases, ‖Ψ‖ falls below the stated tolerance, the aircraft ends on the glideslope and the localizer.
+// docs/specification.md §11: the glideslope capture from [A] Table 1 point H1 with the seed's weights (k3 read as
+// |k3|): J decreases, ‖Ψ‖ falls below the stated tolerance, the aircraft ends on the glideslope and the localizer.
 // And the finding behind the |k3| reading: with the printed k3 < 0 the criterion is unbounded below.
 // Issue 17: the same capture with a free terminal time (it ends where the fixed-time optimum is least), and with
 // the ailerons bounded (held at the bound, the constraints still met).

@@ -1,6 +1,6 @@
-// SPEC §12, identifiability.hpp: the Cramér–Rao bound on the pilot's weights from one record. On a short capture
-// from H1 (10 s, 3 intervals): the bound is proportional to the sensor noise, knowing the start exactly can only
-// tighten it (the information of a subset of parameters), and the fixed weight carries none. The H1 figures at
+// docs/specification.md §12, identifiability.hpp: the Cramér–Rao bound on the pilot's weights from one record. On a
+// short capture from H1 (10 s, 3 intervals): the bound is proportional to the sensor noise, knowing the start exactly
+// can only tighten it (the information of a subset of parameters), and the fixed weight carries none. The H1 figures at
 // sensor grade are bench_optim's BM_PilotWeightsCramerRao (docs/optimization.md, "What the data can identify").
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// SPEC §12: the pilot's criterion identified back from a synthetic pilot (the §11 solution from H1 with the
-// seed's weights) by criterion (8) and Rosenbrock's method, within 1 % from clean data, within 20 % from a record
-// with a tenth of sensor-grade noise.
+// docs/specification.md §12: the pilot's criterion identified back from a synthetic pilot (the §11 solution from H1
+// with the seed's weights) by criterion (8) and Rosenbrock's method, within 1 % from clean data, within 20 % from a
+// record with a tenth of sensor-grade noise.
 #include <gtest/gtest.h>
 
 #include <iostream>

@@ -1,5 +1,5 @@
-// Rosenbrock's rotating-coordinates minimiser (SPEC §12's search): the banana, a badly scaled quadratic,
-// bounds handled by the caller.
+// Rosenbrock's rotating-coordinates minimiser (docs/specification.md §12's search): the banana, a badly scaled
+// quadratic, bounds handled by the caller.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The recovered-parameter tables of docs/pilot.md (SPEC §9): identification of the synthetic pilots of
+// The recovered-parameter tables of docs/pilot.md (docs/specification.md §9): identification of the synthetic pilots of
 // identification_cases(), clean and with kStatedNoise over several noise seeds, printed as Markdown; with a path
 // argument, also the noisy record of the first case and its identified fit as CSV (docs/tools/plot_pilot_fit.py).
 //   pilot_identification_report [record.csv]

@@ -1,6 +1,7 @@
 #pragma once
-// Synthetic glideslope records for the identification tests and tables (SPEC §9, docs/pilot.md): the compensatory
-// model driven by a seeded sum-of-sines height deviation, with optional white measurement noise on Δh and Δδ.
+// Synthetic glideslope records for the identification tests and tables (docs/specification.md §9, docs/pilot.md): the
+// compensatory model driven by a seeded sum-of-sines height deviation, with optional white measurement noise on Δh and
+// Δδ.
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct IdentificationCase {
   std::string name;
   CompensatoryParameters truth;
 };
-// Parameter sets across the ranges of SPEC §9 (docs/pilot.md tables).
+// Parameter sets across the ranges of docs/specification.md §9 (docs/pilot.md tables).
 std::vector<IdentificationCase> identification_cases();
 
 inline constexpr double kFrameStep = 0.01;                     // s, the scenarios' frame

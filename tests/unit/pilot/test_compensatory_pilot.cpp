@@ -1,4 +1,4 @@
-// SPEC §9 ([A] §3): T_D·dΔδ/dt + Δδ = K·[T1·dΔh(t − τ)/dt + Δh(t − τ)], ZOH-discretised.
+// docs/specification.md §9 ([A] §3): T_D·dΔδ/dt + Δδ = K·[T1·dΔh(t − τ)/dt + Δh(t − τ)], ZOH-discretised.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// SPEC §9 ([A] §3): identification of (T_D, T1, τ, K) from synthetic glideslope records, clean and noisy
-// (tolerances stated in docs/pilot.md).
+// docs/specification.md §9 ([A] §3): identification of (T_D, T1, τ, K) from synthetic glideslope records, clean and
+// noisy (tolerances stated in docs/pilot.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,7 +44,7 @@ TEST(Identification, RecoversThePilotFromANoisyRecord) {
 
 TEST(Identification, SaysWhetherTheEstimateIsAPlausibleGlideslopePilot) {
   EXPECT_TRUE(lp::identify(pt::synthetic_record({2.0, 0.2, 0.2, 0.01}, pt::kFrameStep)).within_glideslope_ranges);
-  // A lead of 0.8 s is outside SPEC §9's 0.01…0.5 s: identified, and flagged.
+  // A lead of 0.8 s is outside docs/specification.md §9's 0.01…0.5 s: identified, and flagged.
   const auto r = lp::identify(pt::synthetic_record({1.0, 0.8, 0.2, 0.01}, pt::kFrameStep));
   EXPECT_NEAR(r.parameters.t1, 0.8, 1e-4);
   EXPECT_FALSE(r.within_glideslope_ranges);

@@ -1,4 +1,4 @@
-// SPEC §9: the pilot's reaction delay τ on the frame step.
+// docs/specification.md §9: the pilot's reaction delay τ on the frame step.
 #include <gtest/gtest.h>
 
 #include <random>

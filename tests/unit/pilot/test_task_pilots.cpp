@@ -1,4 +1,5 @@
-// SPEC §9 ([A] §3): the glideslope, flare and lateral pilots — their signs, ranges and bumpless starts.
+// docs/specification.md §9 ([A] §3): the glideslope, flare and lateral pilots — their signs, ranges and bumpless
+// starts.
 #include <gtest/gtest.h>
 
 #include <cmath>

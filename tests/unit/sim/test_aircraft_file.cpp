@@ -1,4 +1,5 @@
-// The aircraft-file loader refuses bad input naming file, line and field (SPEC §1, DESIGN "Behaviour under trouble").
+// The aircraft-file loader refuses bad input naming file, line and field (docs/specification.md §1,
+// docs/architecture.md "Behaviour under trouble").
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -75,7 +76,7 @@ TEST(AircraftFile, TheShippedFileLoadsInSeedAxesAndSI) {
   EXPECT_LT(ac.ixy, 0.0);                               // −Ixz(US)
   EXPECT_NEAR(ac.thrust_angle, -2.5 * units::kDeg, 1e-15);
   ASSERT_EQ(ac.configurations.size(), 2u);
-  // my^β = −Cnβ, my^ω̄y = Cnr, mx^ω̄y = −Clr (SPEC §0 examples)
+  // my^β = −Cnβ, my^ω̄y = Cnr, mx^ω̄y = −Clr (docs/specification.md §0 examples)
   const auto& c = ac.configuration("approach_flaps20").coefficients;
   EXPECT_DOUBLE_EQ(c.my_beta, -0.150);
   EXPECT_DOUBLE_EQ(c.my_yaw_rate, -0.30);

@@ -1,8 +1,8 @@
-// SPEC §13: the anthropocentric autoland's glideslope capture — the modelled pilot's §11 optimal capture with the
-// identified criterion (sim::anthropocentric_capture, docs/pilot-landing.md) flown as a path by the autoland's Vy
-// loop — against the conventional capture from the beam (deploy/scenarios/takeover_study.yaml: the same approach,
-// calm air, both flown once without a takeover). With LANDSIM_GLIDESLOPE_CAPTURE_CSV set, both flights around the
-// capture and the pilot's path go to that file (docs/tools/plot_glideslope_capture.py; `make docs-plots`).
+// docs/specification.md §13: the anthropocentric autoland's glideslope capture — the modelled pilot's §11 optimal
+// capture with the identified criterion (sim::anthropocentric_capture, docs/pilot-landing.md) flown as a path by the
+// autoland's Vy loop — against the conventional capture from the beam (deploy/scenarios/takeover_study.yaml: the same
+// approach, calm air, both flown once without a takeover). With LANDSIM_GLIDESLOPE_CAPTURE_CSV set, both flights around
+// the capture and the pilot's path go to that file (docs/tools/plot_glideslope_capture.py; `make docs-plots`).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -59,7 +59,8 @@ double glideslope_offset(const sim::Sample& x, const nav::IlsGeometry& ils) {
   return x.x[kYg] - nav::glideslope_height(x.x[kXg], ils);
 }
 
-// The conventional capture begins when the beam comes down to the aircraft, the anthropocentric one at its path's start.
+// The conventional capture begins when the beam comes down to the aircraft, the anthropocentric one at its path's
+// start.
 std::size_t capture_start(const std::vector<sim::Sample>& s, const nav::IlsGeometry& ils, std::optional<double> path_start) {
   for (std::size_t k = 0; k < s.size(); ++k)
     if (path_start ? s[k].x[kXg] >= *path_start : glideslope_offset(s[k], ils) >= 0.0) return k;
@@ -157,7 +158,8 @@ TEST(AnthropocentricCapture, IsGentlerThanTheConventionalCaptureFromTheBeam) {
   print("anthropocentric", a);
   print("conventional", c);
   EXPECT_LT(a.start_x, c.start_x);  // the pilot starts his capture before the beam reaches him
-  // The pilot's push-over is gentle: a third of the conventional ny and elevator (measured 0.036 vs 0.146, 0.9° vs 5.3°).
+  // The pilot's push-over is gentle: a third of the conventional ny and elevator (measured 0.036 vs 0.146, 0.9° vs
+  // 5.3°).
   EXPECT_LT(a.peak_ny_departure, 0.5 * c.peak_ny_departure);
   EXPECT_LT(a.peak_elevator_departure, 0.5 * c.peak_elevator_departure);
   EXPECT_LT(a.elevator_travel, c.elevator_travel);

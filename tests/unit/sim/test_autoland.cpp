@@ -1,6 +1,6 @@
-// SPEC §5–§7, §15: the full automatic landing of the nonlinear B747 — vectoring at 45°, localizer capture,
-// glideslope capture and tracking, flare, touchdown — in calm air and in moderate turbulence, in-process.
-// Touchdown tolerances: SPEC §15's defaults (sim::TouchdownTolerances, docs/touchdown.md).
+// docs/specification.md §5–§7, §15: the full automatic landing of the nonlinear B747 — vectoring at 45°, localizer
+// capture, glideslope capture and tracking, flare, touchdown — in calm air and in moderate turbulence, in-process.
+// Touchdown tolerances: docs/specification.md §15's defaults (sim::TouchdownTolerances, docs/touchdown.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,9 +46,9 @@ Landing land(const std::string& scenario) {
 
 void expect_within_tolerances(const Landing& l) {
   ASSERT_EQ(l.result.reason, sim::EndReason::kTouchdown) << l.result.message;
-  const auto report = sim::evaluate_touchdown(l.result.last, {});  // SPEC §15's defaults
+  const auto report = sim::evaluate_touchdown(l.result.last, {});  // docs/specification.md §15's defaults
   for (const auto& v : report.violations) ADD_FAILURE() << v;
-  // SPEC §7's bank limit near the ground: F(H) = 0.28·H + 2° at 15…100 m is at least 6.2°.
+  // docs/specification.md §7's bank limit near the ground: F(H) = 0.28·H + 2° at 15…100 m is at least 6.2°.
   EXPECT_LT(l.peak_bank_below_100m, 6.2 * units::kDeg);
 }
 
@@ -63,8 +63,8 @@ TEST(Autoland, CalmAir) {
 
 TEST(Autoland, ModerateTurbulence) { expect_within_tolerances(land("autoland_turbulence.yaml")); }
 
-// SPEC §10: the four flare thrust laws in the autoland's flare, calm air. The flare profile is the same; the
-// thrust decides how much speed (and lift) the aircraft keeps, hence where and how hard it touches.
+// docs/specification.md §10: the four flare thrust laws in the autoland's flare, calm air. The flare profile is the
+// same; the thrust decides how much speed (and lift) the aircraft keeps, hence where and how hard it touches.
 TEST(Autoland, FlareThrustLaws) {
   sim::Scenario s = sim::load_scenario(std::string(LANDSIM_SOURCE_DIR) + "/deploy/scenarios/autoland.yaml");
   const char* names[] = {"R1", "R2", "R3", "R4"};
@@ -88,8 +88,9 @@ TEST(Autoland, FlareThrustLaws) {
 // Issue 17: the localizer capture of the full autoland (landing flaps 30, 140 kt, the run's plant and air) over the
 // grid — 15 km at 450 m and 10 km at 300 m, 30°…115°, calm air, moderate turbulence, ±10 m/s across the course —
 // each vectored 20 s before its turn point. The overshoot: the largest DDM beyond the course after crossing it, down
-// to 3 km before the aim point (the frames' localizer_ddm). Asserted on every capture, SPEC §7: ≤ 0.1 DDM; and in calm
-// air and crosswind |γ| ≤ 30° (+1°), |ωx| ≤ 6°/s, |ω̇x| ≤ 3°/s²; every figure printed (docs/autopilot-design.md "The capture grid of the full autoland"). With LANDSIM_CAPTURE_GRID_CSV set, every track (a
+// to 3 km before the aim point (the frames' localizer_ddm). Asserted on every capture, docs/specification.md §7: ≤ 0.1
+// DDM; and in calm air and crosswind |γ| ≤ 30° (+1°), |ωx| ≤ 6°/s, |ω̇x| ≤ 3°/s²; every figure printed
+// (docs/autopilot-design.md "The capture grid of the full autoland"). With LANDSIM_CAPTURE_GRID_CSV set, every track (a
 // row a second) goes to that file (docs/tools/plot_capture_grid.py; `make docs-plots`).
 TEST(Autoland, TheLocalizerCaptureGrid) {
   const double v = 140 * units::kKnot, deg = units::kDeg;
@@ -142,7 +143,7 @@ TEST(Autoland, TheLocalizerCaptureGrid) {
         worst = std::max(worst, overshoot);
         over += overshoot > 0.1;
         if (distance == 15000.0) worst_15km = std::max(worst_15km, overshoot);
-        EXPECT_LE(overshoot, 0.1) << distance << " " << air << " " << a;  // SPEC §7
+        EXPECT_LE(overshoot, 0.1) << distance << " " << air << " " << a;  // docs/specification.md §7
         if (which != "moderate turbulence") {  // whose gusts roll the aircraft themselves
           // 30° and the roll channel's overshoot as it leaves the saturated roll-in (0.64° at landing flaps)
           EXPECT_LE(max_bank, 31 * deg) << distance << " " << air << " " << a;

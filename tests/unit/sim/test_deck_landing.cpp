@@ -1,7 +1,7 @@
 // The landing on the moving deck (docs/ship-landing.md): the deck's axes, and deploy/scenarios/ship_landing.yaml
-// flown in-process — onto the ship's line by the minimum-time program of SPEC §14, then the autoland in the deck's axes.
-// With LANDSIM_DECK_LANDING_CSV set, every vehicle's track (world and deck axes) and the ship's go to that file
-// (docs/tools/plot_ship_landing.py).
+// flown in-process — onto the ship's line by the minimum-time program of docs/specification.md §14, then the autoland
+// in the deck's axes. With LANDSIM_DECK_LANDING_CSV set, every vehicle's track (world and deck axes) and the ship's go
+// to that file (docs/tools/plot_ship_landing.py).
 #include <gtest/gtest.h>
 
 #include "landsim/sim/desired_trajectory.hpp"

@@ -1,6 +1,6 @@
-// SPEC §13: sim::desired_trajectory — what an anthropocentric vehicle's autoland flies, solved once per run (by
-// landsim-trajopt, or by the in-process runner): the pilot's flare, and on a runway his capture (the given one when
-// the vehicle carries it, so the takeover study's runs solve none). The §11 solution itself is tested in
+// docs/specification.md §13: sim::desired_trajectory — what an anthropocentric vehicle's autoland flies, solved once
+// per run (by landsim-trajopt, or by the in-process runner): the pilot's flare, and on a runway his capture (the given
+// one when the vehicle carries it, so the takeover study's runs solve none). The §11 solution itself is tested in
 // test_anthropocentric_capture.cpp, the service's answer against this function in tests/integration/test_trajopt.cpp.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// SPEC §10: the allowable flare-height zone — the directed search on a trial function with a known answer, and on
-// the nonlinear 747 flown by the modelled pilot: below H_min the sink rate is too high, above H_max the touchdown is
-// too long, as the seed says.
+// docs/specification.md §10: the allowable flare-height zone — the directed search on a trial function with a known
+// answer, and on the nonlinear 747 flown by the modelled pilot: below H_min the sink rate is too high, above H_max the
+// touchdown is too long, as the seed says.
 #include <gtest/gtest.h>
 
 #include <cmath>

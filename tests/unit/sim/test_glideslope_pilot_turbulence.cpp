@@ -1,9 +1,9 @@
-// Issue 17, SPEC §9: the compensatory glideslope pilot in the shared world (deploy/scenarios/shared_world.yaml's
-// first vehicle: on the glideslope from 300 m, 60 s, moderate Dryden turbulence and 10 kt across the runway). In the
-// crosswind alone he holds the path within 2 m; in the turbulence no parameters of [A]'s ranges (T_D, T1) with a gain
-// from a tenth of the seed pilot's stability limit to it hold the path within 15 m in every draw, while the
-// autoland's loops hold moderate turbulence within 5 m (docs/pilot-landing.md "The glideslope pilot in the shared
-// world").
+// Issue 17, docs/specification.md §9: the compensatory glideslope pilot in the shared world
+// (deploy/scenarios/shared_world.yaml's first vehicle: on the glideslope from 300 m, 60 s, moderate Dryden turbulence
+// and 10 kt across the runway). In the crosswind alone he holds the path within 2 m; in the turbulence no parameters of
+// [A]'s ranges (T_D, T1) with a gain from a tenth of the seed pilot's stability limit to it hold the path within 15 m
+// in every draw, while the autoland's loops hold moderate turbulence within 5 m (docs/pilot-landing.md "The glideslope
+// pilot in the shared world").
 #include <gtest/gtest.h>
 
 #include <algorithm>

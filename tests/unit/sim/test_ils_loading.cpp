@@ -107,7 +107,8 @@ TEST(ScenarioLoading, AHeavierAircraftTrimsAtAHigherAngleOfAttack) {
   EXPECT_GT(pitch_heavy - pitch_light, 1.0 * units::kDeg);  // Cy ∝ m: Δα ≈ (1 − 400/560)·Cy/Cy^α
 }
 
-// SPEC §1: mz carries Cy·(x̄T − 25)·0.01, nose-up for an aft CG; the elevator (mz^δB < 0) trims it trailing edge down.
+// docs/specification.md §1: mz carries Cy·(x̄T − 25)·0.01, nose-up for an aft CG; the elevator (mz^δB < 0) trims it
+// trailing edge down.
 TEST(ScenarioLoading, AnAftCgTrimsAtAMoreTrailingEdgeDownElevator) {
   const auto fwd = load(scenario_with("default.yaml", "loading: {cg: 18}\n"));
   const auto aft = load(scenario_with("default.yaml", "loading: {cg: 32}\n"));

@@ -1,5 +1,6 @@
-// SPEC §14: the scenario's vehicles flown onto the moving ship's final-approach line by the minimum-time bank
-// program (deploy/scenarios/ship_approach.yaml, in-process): each ends on the line with the line's heading.
+// docs/specification.md §14: the scenario's vehicles flown onto the moving ship's final-approach line by the
+// minimum-time bank program (deploy/scenarios/ship_approach.yaml, in-process): each ends on the line with the line's
+// heading.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
-// SPEC §13: the pilot takes over — the moment and the controls at it — and the takeover study: the anthropocentric
-// autoland (flying the pilot's own flare) against a conventional one (15 m, R2), the same pilot taking over all
-// along the approach (deploy/scenarios/takeover_study.yaml, docs/pilot-landing.md).
+// docs/specification.md §13: the pilot takes over — the moment and the controls at it — and the takeover study: the
+// anthropocentric autoland (flying the pilot's own flare) against a conventional one (15 m, R2), the same pilot taking
+// over all along the approach (deploy/scenarios/takeover_study.yaml, docs/pilot-landing.md).
 #include <gtest/gtest.h>
 
 #include "landsim/sim/desired_trajectory.hpp"

@@ -1,9 +1,9 @@
-// Issue 17, SPEC §10, §13: why the pilot who takes over at his flare height in make demo's world (light Dryden
-// turbulence, 10 kt across the runway) lands outside the tolerances so often — the reason is the flare law of [A] §3
-// itself, not the parameters chosen for it. Over the laws that keep the speed (R2, R4), the seed's range of K_y and
-// of the lead T1 and lag T_D, flown from the zone's centre (the calm-air H_opt of each), no flare lands within in as
-// many draws of the turbulence as the conventional autoland's flare does (docs/pilot-landing.md "A takeover in the
-// weather").
+// Issue 17, docs/specification.md §10, §13: why the pilot who takes over at his flare height in make demo's world
+// (light Dryden turbulence, 10 kt across the runway) lands outside the tolerances so often — the reason is the flare
+// law of [A] §3 itself, not the parameters chosen for it. Over the laws that keep the speed (R2, R4), the seed's range
+// of K_y and of the lead T1 and lag T_D, flown from the zone's centre (the calm-air H_opt of each), no flare lands
+// within in as many draws of the turbulence as the conventional autoland's flare does (docs/pilot-landing.md "A
+// takeover in the weather").
 #include <gtest/gtest.h>
 
 #include <algorithm>

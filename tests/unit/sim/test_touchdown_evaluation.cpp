@@ -1,4 +1,5 @@
-// SPEC §15: the touchdown state against the tolerances — each one detected on its own — and the approach monitor.
+// docs/specification.md §15: the touchdown state against the tolerances — each one detected on its own — and the
+// approach monitor.
 #include <gtest/gtest.h>
 
 #include "landsim/sim/touchdown_evaluation.hpp"

@@ -1,5 +1,5 @@
-// SPEC §8, [H]: the Hurwitz minors, the necessary conditions (4.4)/(4.5) and the sufficient condition (6.2),
-// against roots computed independently (Eigen's companion-matrix eigenvalues).
+// docs/specification.md §8, [H]: the Hurwitz minors, the necessary conditions (4.4)/(4.5) and the sufficient condition
+// (6.2), against roots computed independently (Eigen's companion-matrix eigenvalues).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -58,8 +58,8 @@ TEST(Hurwitz, MarginsAndConditions) {
   EXPECT_EQ(st::sufficient_condition(p), st::is_hurwitz(p));
 }
 
-// Property tests of SPEC §8: on random polynomials the necessary condition never rejects a stable one, and the
-// sufficient one never accepts an unstable one; the Hurwitz verdict equals the roots' verdict.
+// Property tests of docs/specification.md §8: on random polynomials the necessary condition never rejects a stable one,
+// and the sufficient one never accepts an unstable one; the Hurwitz verdict equals the roots' verdict.
 TEST(Hurwitz, PropertiesOnRandomPolynomials) {
   std::mt19937_64 rng(20261213);
   std::uniform_real_distribution<double> re(-3.0, 0.6), im(0.0, 3.0), lead(0.2, 5.0), coef(0.01, 10.0);

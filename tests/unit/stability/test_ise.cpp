@@ -1,5 +1,6 @@
-// SPEC §8, [L] (60): the integral square error by the determinant formula, against numerical integration of the
-// impulse response squared, against closed forms, and the printed 5×5 matrix of (60) with its misprint.
+// docs/specification.md §8, [L] (60): the integral square error by the determinant formula, against numerical
+// integration of the impulse response squared, against closed forms, and the printed 5×5 matrix of (60) with its
+// misprint.
 #include <gtest/gtest.h>
 
 #include <random>

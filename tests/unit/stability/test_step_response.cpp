@@ -1,4 +1,4 @@
-// SPEC §8: step-response metrics against the second-order closed forms.
+// docs/specification.md §8: step-response metrics against the second-order closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,7 @@
 #pragma once
-// Air-relative velocity and angles (SPEC §0, §2): Va = V − Rᵀ·W in body axes, α = −atan(Vya/Vxa), β = asin(Vza/Va).
-// Shared by the airframe's right-hand side and by everything that needs air data from a state (autopilot, pilot).
+// Air-relative velocity and angles (docs/specification.md §0, §2): Va = V − Rᵀ·W in body axes, α = −atan(Vya/Vxa), β =
+// asin(Vza/Va). Shared by the airframe's right-hand side and by everything that needs air data from a state (autopilot,
+// pilot).
 #include <cmath>
 
 #include "landsim/core/rotation.hpp"

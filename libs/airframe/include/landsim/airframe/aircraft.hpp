@@ -1,6 +1,7 @@
 #pragma once
-// An aircraft as data (SPEC §1, DESIGN "JSBSim's aircraft files"): mass, inertia, geometry, thrust, gear and
-// one coefficient set per flap/gear configuration, all in SI and the seed's axes (SPEC §0).
+// An aircraft as data (docs/specification.md §1, docs/architecture.md "JSBSim's aircraft files"): mass, inertia,
+// geometry, thrust, gear and one coefficient set per flap/gear configuration, all in SI and the seed's axes
+// (docs/specification.md §0).
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -8,8 +9,8 @@
 
 namespace landsim::airframe {
 
-// The coefficient model of [A] §2 (SPEC §1), per radian, seed axes. Rate terms use ω̄ = ω·l/(2V) for ωx, ωy
-// (l = span) and ω̄ = ω·b/V for ωz and α̇ (b = mean aerodynamic chord), as printed.
+// The coefficient model of [A] §2 (docs/specification.md §1), per radian, seed axes. Rate terms use ω̄ = ω·l/(2V) for
+// ωx, ωy (l = span) and ω̄ = ω·b/V for ωz and α̇ (b = mean aerodynamic chord), as printed.
 // Members marked "extension" are not in the printed form; zero reproduces it exactly.
 struct Coefficients {
   // Cy = Cy0 + Cy^α·α + Cy^δB·δB + Cy^φ·φ  (+ (Cy^ω̄z·ωz + Cy^ᾱ·α̇)·b/V, extension)

@@ -1,8 +1,9 @@
 #pragma once
-// The 12-state nonlinear airframe of [A] §2 (SPEC §1) as a pure function ẋ = f(x, u, environment).
+// The 12-state nonlinear airframe of [A] §2 (docs/specification.md §1) as a pure function ẋ = f(x, u, environment).
 // Templated on the scalar so Eigen's AutoDiff gives the exact Jacobians ∂f/∂x, ∂f/∂u (jacobian.hpp).
-// Corrections of the printed equations (SPEC §1): thrust P·sin φp in V̇y1; V̇z1 = Z1/m − ωx1·Vy1 + ωy1·Vx1 + g·cosϑ·sinγ;
-// full Euler moment equations I·ω̇ + ω×(I·ω) = M, with a switch that drops ω×(I·ω) (the printed form).
+// Corrections of the printed equations (docs/specification.md §1): thrust P·sin φp in V̇y1; V̇z1 = Z1/m − ωx1·Vy1 +
+// ωy1·Vx1 + g·cosϑ·sinγ; full Euler moment equations I·ω̇ + ω×(I·ω) = M, with a switch that drops ω×(I·ω) (the printed
+// form).
 #include <cmath>
 #include <optional>
 
@@ -15,9 +16,10 @@
 
 namespace landsim::airframe {
 
-// What the plant receives per step besides its state and controls (SPEC §2): the wind at the aircraft
+// What the plant receives per step besides its state and controls (docs/specification.md §2): the wind at the aircraft
 // (runway axes) and its rate along the path (used for α̇, β̇), and the density: the law of the height, or the
-// atmosphere's figure at the vehicle held over the frame as its wind is (the plant flies AirData(i, k): docs/topic-contract.md).
+// atmosphere's figure at the vehicle held over the frame as its wind is (the plant flies AirData(i, k):
+// docs/topic-contract.md).
 struct Environment {
   Eigen::Vector3d wind = Eigen::Vector3d::Zero();
   Eigen::Vector3d wind_rate = Eigen::Vector3d::Zero();
@@ -51,7 +53,7 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   const Vector3<T> v(x[kVx], x[kVy], x[kVz]);
   const Vector3<T> w(x[kWx], x[kWy], x[kWz]);
 
-  // Air-relative velocity in body axes (SPEC §2): ground velocity − wind rotated into body axes.
+  // Air-relative velocity in body axes (docs/specification.md §2): ground velocity − wind rotated into body axes.
   const AirRelative<T> air = air_relative(x, env.wind);
   const Matrix3<T>& r = air.body_to_earth;
   const Vector3<T>& wind_body = air.wind_body;
@@ -60,7 +62,7 @@ Evaluation<T> evaluate(const StateVector<T>& x, const ControlVector<T>& u, const
   const T vxy = sqrt(vxy2);
   e.airspeed = air.airspeed;
   const T& V = e.airspeed;
-  e.alpha_fuselage = air.alpha_fuselage;  // SPEC §0: α = −atan(Vya/Vxa)
+  e.alpha_fuselage = air.alpha_fuselage;  // docs/specification.md §0: α = −atan(Vya/Vxa)
   e.alpha = e.alpha_fuselage + ac.wing_setting;
   e.beta = air.beta;
   // cos αф, sin αф of αф = −atan2(Vya, Vxa), as the components over their norm: no trigonometry (issue 14).

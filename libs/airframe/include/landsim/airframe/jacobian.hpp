@@ -1,6 +1,7 @@
 #pragma once
-// Linearization of the airframe (SPEC §1): exact ∂f/∂x, ∂f/∂u by forward-mode automatic differentiation
-// (Eigen AutoDiff, needed later by the CVODES adjoints of SPEC §11), and central finite differences to check them.
+// Linearization of the airframe (docs/specification.md §1): exact ∂f/∂x, ∂f/∂u by forward-mode automatic
+// differentiation (Eigen AutoDiff, needed later by the CVODES adjoints of docs/specification.md §11), and central
+// finite differences to check them.
 #include <Eigen/Core>
 
 #include "landsim/airframe/dynamics.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// The classical modes of the linearized airframe (SPEC §1): short period and phugoid from the longitudinal
-// block (Vx1, Vy1, ωz1, ϑ), Dutch roll, roll subsidence and spiral from the lateral block (Vz1, ωx1, ωy1, γ).
-// At a symmetric (wings-level, calm-air) trim the two blocks are decoupled exactly.
+// The classical modes of the linearized airframe (docs/specification.md §1): short period and phugoid from the
+// longitudinal block (Vx1, Vy1, ωz1, ϑ), Dutch roll, roll subsidence and spiral from the lateral block (Vz1, ωx1, ωy1,
+// γ). At a symmetric (wings-level, calm-air) trim the two blocks are decoupled exactly.
 #include <complex>
 #include <string>
 #include <vector>

@@ -1,7 +1,8 @@
 #pragma once
-// One vehicle's plant step (DESIGN data flow, step 4): from state x_k, controls u_k and the air data of step k (wind
-// and density held over the frame), integrate one frame with ARKode ERKStep (RK4, fixed step) and stop inside the frame at touchdown (SPEC §1).
-// The in-process runner and the plant service call exactly this, in the same order.
+// One vehicle's plant step (docs/architecture.md "Processes and data flow", step 4): from state x_k, controls u_k and
+// the air data of step k (wind and density held over the frame), integrate one frame with ARKode ERKStep (RK4, fixed
+// step) and stop inside the frame at touchdown (docs/specification.md §1). The in-process runner and the plant service
+// call exactly this, in the same order.
 #include <functional>
 #include <memory>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Touchdown (SPEC §1): the lower main-gear contact point reaches the ground. The gear point (body axes) is
-// mirrored about the plane of symmetry; its height is Yg + the earth-vertical component of R·r_gear.
+// Touchdown (docs/specification.md §1): the lower main-gear contact point reaches the ground. The gear point (body
+// axes) is mirrored about the plane of symmetry; its height is Yg + the earth-vertical component of R·r_gear.
 #include <algorithm>
 
 #include "landsim/airframe/aircraft.hpp"

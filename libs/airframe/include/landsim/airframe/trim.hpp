@@ -1,6 +1,6 @@
 #pragma once
-// Steady straight flight (SPEC §1): level or at a flight-path angle, at an airspeed and height, in a constant
-// wind, wings level. Unknowns α, β, ϑ, δT, δB, δH, δэ (and ψ when a ground track is asked for); equations
+// Steady straight flight (docs/specification.md §1): level or at a flight-path angle, at an airspeed and height, in a
+// constant wind, wings level. Unknowns α, β, ϑ, δT, δB, δH, δэ (and ψ when a ground track is asked for); equations
 // V̇ = 0, ω̇ = 0 and the flight-path (and track) condition, solved by MINPACK's hybrid Powell method (Eigen).
 #include <optional>
 

@@ -1,5 +1,6 @@
 #pragma once
-// A state outside the model's validity range, or not finite, stops a run (DESIGN "Behaviour under trouble").
+// A state outside the model's validity range, or not finite, stops a run (docs/architecture.md "Behaviour under
+// trouble").
 #include <optional>
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Air density (SPEC §1, §2). The seed's law [A] §2: ρ = ρ0·(1 − 2.29·10⁻⁵·h)^4.255 (default), or the ISA
-// troposphere ρ = ρ0·(1 − 2.25577·10⁻⁵·h)^4.25588 (ICAO Doc 7488, lapse 6.5 K/km, T0 = 288.15 K), or a constant ρ0
+// Air density (docs/specification.md §1, §2). The seed's law [A] §2: ρ = ρ0·(1 − 2.29·10⁻⁵·h)^4.255 (default), or the
+// ISA troposphere ρ = ρ0·(1 − 2.25577·10⁻⁵·h)^4.25588 (ICAO Doc 7488, lapse 6.5 K/km, T0 = 288.15 K), or a constant ρ0
 // (for verification: without a density gradient a trimmed descent is an exact equilibrium).
 #include <cmath>
 

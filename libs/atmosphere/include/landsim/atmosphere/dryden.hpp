@@ -1,6 +1,6 @@
 #pragma once
-// Dryden turbulence (MIL-F-8785C §3.7.2, low-altitude model; SPEC §2) as a frozen random field shared by every
-// vehicle of a world: the same seed, position and time give the same gust velocity to anyone who asks.
+// Dryden turbulence (MIL-F-8785C §3.7.2, low-altitude model; docs/specification.md §2) as a frozen random field shared
+// by every vehicle of a world: the same seed, position and time give the same gust velocity to anyone who asks.
 //
 // Method: random Fourier modes of a homogeneous, isotropic, incompressible unit field whose 3-D energy spectrum is
 // the Dryden one, E(k) = (8/π)·k⁴/(1 + k²)³ (unit σ, unit scale length). Along any straight line the field then has

@@ -1,6 +1,6 @@
 #pragma once
-// Discrete 1 − cos gust (MIL-F-8785C §3.7.5, SPEC §2), frozen in space: a gust front at distance `start`
-// along the horizontal direction `axis` (runway axes), rising over `length` (d_m) to `amplitude` (v_m) and,
+// Discrete 1 − cos gust (MIL-F-8785C §3.7.5, docs/specification.md §2), frozen in space: a gust front at distance
+// `start` along the horizontal direction `axis` (runway axes), rising over `length` (d_m) to `amplitude` (v_m) and,
 // when `hold` is false, falling back to zero over the next `length` (the full 1 − cos pulse).
 #include <Eigen/Core>
 #include <cmath>

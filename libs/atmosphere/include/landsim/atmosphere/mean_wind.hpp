@@ -1,6 +1,6 @@
 #pragma once
-// Mean wind in runway axes (SPEC §2): a constant speed and direction, optionally scaled with height by the
-// logarithmic profile of MIL-F-8785C §3.7.2.1 (W(h) = W_ref·ln(h/z0)/ln(h_ref/z0)), z0 the roughness length.
+// Mean wind in runway axes (docs/specification.md §2): a constant speed and direction, optionally scaled with height by
+// the logarithmic profile of MIL-F-8785C §3.7.2.1 (W(h) = W_ref·ln(h/z0)/ln(h_ref/z0)), z0 the roughness length.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>

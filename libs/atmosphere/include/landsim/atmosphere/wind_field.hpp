@@ -1,6 +1,6 @@
 #pragma once
-// The world's wind (SPEC §2): mean wind (constant, optionally sheared) + Dryden turbulence + 1 − cos gusts, as a
-// pure function of position and time, so every vehicle of a shared world sees the same field.
+// The world's wind (docs/specification.md §2): mean wind (constant, optionally sheared) + Dryden turbulence + 1 − cos
+// gusts, as a pure function of position and time, so every vehicle of a shared world sees the same field.
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
@@ -27,7 +27,8 @@ class WindField {
   std::vector<Gust> gusts_;
 };
 
-// What the atmosphere hands a vehicle per step (SPEC §2, DESIGN data flow step 2).
+// What the atmosphere hands a vehicle per step (docs/specification.md §2, docs/architecture.md "Processes and data
+// flow" step 2).
 struct AirData {
   Eigen::Vector3d wind = Eigen::Vector3d::Zero();
   double density = 0;

@@ -1,7 +1,8 @@
 #pragma once
-// SPEC §5, §6: the loops of [L] and [R] designed for our aircraft. The free aircraft's normal-load-factor and
-// roll-rate dynamics are identified from the plant's own linearization at a trim (short-period and roll-subsidence
-// approximations), then every gain follows analytically, and each closed loop is judged by the stability toolkit.
+// docs/specification.md §5, §6: the loops of [L] and [R] designed for our aircraft. The free aircraft's
+// normal-load-factor and roll-rate dynamics are identified from the plant's own linearization at a trim (short-period
+// and roll-subsidence approximations), then every gain follows analytically, and each closed loop is judged by the
+// stability toolkit.
 #include <string>
 #include <vector>
 

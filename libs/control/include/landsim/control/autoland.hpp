@@ -1,11 +1,12 @@
 #pragma once
-// SPEC §5–§7: the automatic landing of a real autoland's mode sequence — vectoring (heading and altitude hold),
-// localizer capture (turn from Zзад, capture law), glideslope capture (when the glideslope comes down to the held
-// altitude, once the localizer is captured), glideslope tracking, flare (from the flare height: exponential
-// profile, throttle by the law R1…R4 of SPEC §10), touchdown — every transition reported as an event. Elevator from the trajectory
-// autopilot (H or Vy mode), aileron from the roll channel, throttle and yaw damper from the holds.
-// With a capture path (SPEC §13, the anthropocentric autoland), the glideslope capture is the pilot's: it starts
-// where the path starts (Xg, once the localizer is captured) and follows the path onto the glideslope.
+// docs/specification.md §5–§7: the automatic landing of a real autoland's mode sequence — vectoring (heading and
+// altitude hold), localizer capture (turn from Zзад, capture law), glideslope capture (when the glideslope comes down
+// to the held altitude, once the localizer is captured), glideslope tracking, flare (from the flare height: exponential
+// profile, throttle by the law R1…R4 of docs/specification.md §10), touchdown — every transition reported as an event.
+// Elevator from the trajectory autopilot (H or Vy mode), aileron from the roll channel, throttle and yaw damper from
+// the holds. With a capture path (docs/specification.md §13, the anthropocentric autoland), the glideslope capture is
+// the pilot's: it starts where the path starts (Xg, once the localizer is captured) and follows the path onto the
+// glideslope.
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,8 +31,8 @@ struct AutolandSettings {
   double k_sideslip = kTurnCoordination;  // rudder per sideslip, rad/rad: turn coordination (δH = … − k_β β)
   FlareLaw flare;
   std::optional<CapturePath> capture;  // the pilot's glideslope capture; none: from the beam (conventional)
-  // The pilot's flare (SPEC §13): the main gear's height over the distance flown from the flare start (x from 0);
-  // none: [A]'s exponential from flare.height to flare.touchdown_sink_rate (conventional).
+  // The pilot's flare (docs/specification.md §13): the main gear's height over the distance flown from the flare start
+  // (x from 0); none: [A]'s exponential from flare.height to flare.touchdown_sink_rate (conventional).
   std::optional<CapturePath> flare_path;
   nav::IlsGeometry ils;
   bool on_localizer = false;     // started on the course: localizer capture from the first step (the deck landing)

@@ -1,7 +1,7 @@
 #pragma once
-// Level flight on a bank command (SPEC §6, §7): altitude and airspeed held by the holds, the bank by the roll channel
-// of [R] with its rate and acceleration limits, the turn coordinated by the rudder — what the localizer-capture tests
-// and the ship approach (ship_approach.hpp) fly their lateral guidance with.
+// Level flight on a bank command (docs/specification.md §6, §7): altitude and airspeed held by the holds, the bank by
+// the roll channel of [R] with its rate and acceleration limits, the turn coordinated by the rudder — what the
+// localizer-capture tests and the ship approach (ship_approach.hpp) fly their lateral guidance with.
 #include "landsim/control/holds.hpp"
 #include "landsim/control/roll_channel.hpp"
 

@@ -1,8 +1,9 @@
 #pragma once
-// SPEC §13, [A] §2: the anthropocentric glideslope capture as the autoland flies it — the vertical path of the
-// modelled pilot's optimal capture (the §11 solution, libs/sim desired_trajectory) as the height of the centre of
-// mass versus the along-track distance Xg, from where the capture begins to where it has joined the glideslope (tf).
-// The autoland follows it with VerticalGuidance's profile form: Vy_cmd = (dH/dXg)·Ẋg + k_H (H_path(Xg) − H).
+// docs/specification.md §13, [A] §2: the anthropocentric glideslope capture as the autoland flies it — the vertical
+// path of the modelled pilot's optimal capture (the §11 solution, libs/sim desired_trajectory) as the height of the
+// centre of mass versus the along-track distance Xg, from where the capture begins to where it has joined the
+// glideslope (tf). The autoland follows it with VerticalGuidance's profile form: Vy_cmd = (dH/dXg)·Ẋg + k_H (H_path(Xg)
+// − H).
 #include <vector>
 
 namespace landsim::control {

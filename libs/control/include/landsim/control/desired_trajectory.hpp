@@ -1,8 +1,8 @@
 #pragma once
-// SPEC §13: the desired trajectory the autoland flies in place of its own — the flare law, the flare's path and, before
-// the glideslope, the capture path. The anthropocentric one (the modelled pilot's, libs/sim desired_trajectory) is
-// solved once per run: by landsim-trajopt for a distributed run, by the in-process runner itself (docs/trajopt.md,
-// "desired_trajectory").
+// docs/specification.md §13: the desired trajectory the autoland flies in place of its own — the flare law, the flare's
+// path and, before the glideslope, the capture path. The anthropocentric one (the modelled pilot's, libs/sim
+// desired_trajectory) is solved once per run: by landsim-trajopt for a distributed run, by the in-process runner itself
+// (docs/trajopt.md, "desired_trajectory").
 #include <optional>
 
 #include "landsim/control/capture_path.hpp"

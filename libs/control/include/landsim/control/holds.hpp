@@ -1,6 +1,6 @@
 #pragma once
-// The basic autopilot holds (the runtime issue's autopilot; the journal's AFCS of SPEC §5–§7 replaces them):
-// pitch-attitude, altitude, airspeed (autothrottle), bank and heading holds, with a yaw damper. Classical
+// The basic autopilot holds (the runtime issue's autopilot; the journal's AFCS of docs/specification.md §5–§7 replaces
+// them): pitch-attitude, altitude, airspeed (autothrottle), bank and heading holds, with a yaw damper. Classical
 // discrete-time laws at the frame rate; gains in docs/autopilot-holds.md, chosen for the 747 data set and
 // verified on the nonlinear aircraft (tests/unit/control).
 #include <optional>
@@ -60,8 +60,8 @@ class Holds {
   // u_k from the measurement at step k; advances the integrators to k+1.
   Controls step(const Measurement& m);
 
-  // A takeover of the throttle lever (SPEC §13): the speed integral shifted so that the last step's throttle would
-  // have been `lever`; from there the autothrottle law goes on within its full range.
+  // A takeover of the throttle lever (docs/specification.md §13): the speed integral shifted so that the last step's
+  // throttle would have been `lever`; from there the autothrottle law goes on within its full range.
   void align_throttle(double lever);
 
   const HoldTargets& targets() const { return targets_; }

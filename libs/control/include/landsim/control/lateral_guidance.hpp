@@ -1,6 +1,7 @@
 #pragma once
-// SPEC §7, [Z]: vectoring and localizer capture. The aircraft holds the vectoring heading until the navigation
-// Z coordinate is inside Zзад (libs/control/localizer_turn), then the capture law brings the track onto the course:
+// docs/specification.md §7, [Z]: vectoring and localizer capture. The aircraft holds the vectoring heading until the
+// navigation Z coordinate is inside Zзад (libs/control/localizer_turn), then the capture law brings the track onto the
+// course:
 //   χ_cmd = −atan(Z / L),  γ_cmd = atan(V k_χ (χ_cmd − χ) / g), limited to the bank limit,
 // χ the ground track relative to the course (positive towards +Z), L = 2ζV/ω and k_χ = 2ζω, so that near the
 // course Z̈ + 2ζω Ż + ω² Z = 0; far from it the track command saturates at ±90° and the bank at its limit: the turn
@@ -15,8 +16,8 @@ namespace landsim::control {
 
 enum class LateralMode { kVectoring, kCapture };
 
-// SPEC §7: the bank allowed near the ground, F(H) = 0.28·H + 2° (H in m) for 15 ≤ H ≤ 100 m, 30° above; below 15 m
-// held at F(15) = 6.2° (the seed gives no value there). rad.
+// docs/specification.md §7: the bank allowed near the ground, F(H) = 0.28·H + 2° (H in m) for 15 ≤ H ≤ 100 m, 30°
+// above; below 15 m held at F(15) = 6.2° (the seed gives no value there). rad.
 double bank_limit(double height);
 
 // The capture law above on its own, for any straight line (also the moving ship's, ship_line_guidance): Z, Ż, Ẋ

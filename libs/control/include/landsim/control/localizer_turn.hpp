@@ -1,5 +1,6 @@
 #pragma once
-// SPEC §7, [Z]: where the turn from the vectoring heading onto the localizer course starts — at |Z| < Zзад.
+// docs/specification.md §7, [Z]: where the turn from the vectoring heading onto the localizer course starts — at |Z| <
+// Zзад.
 //
 // Our reading of the printed formula (docs/autopilot-design.md, "Turn start from Z"):
 //   Zзад = R (1 − cos(|Δφ| − φкорр)) + R' sin(|Δφ| − φкорр) + Zупр,

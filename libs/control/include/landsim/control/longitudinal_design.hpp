@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §5, [L]: the analytic design of the trajectory autopilot's nested loops ny → Vy → H, from the free
-// aircraft's normal-load-factor dynamics W(p) = k_ny / (T² p² + 2 ξ T p + 1) ([L] (1)). Every function returns
+// docs/specification.md §5, [L]: the analytic design of the trajectory autopilot's nested loops ny → Vy → H, from the
+// free aircraft's normal-load-factor dynamics W(p) = k_ny / (T² p² + 2 ξ T p + 1) ([L] (1)). Every function returns
 // the closed loop as a transfer function, so the stability toolkit (libs/stability) can judge it.
 #include "landsim/core/constants.hpp"  // kGravity, [L]'s g
 #include "landsim/stability/transfer_function.hpp"

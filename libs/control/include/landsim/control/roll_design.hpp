@@ -1,5 +1,5 @@
 #pragma once
-// SPEC §6, [R]: the analytic design of the fast roll channel around the aircraft's roll-rate dynamics
+// docs/specification.md §6, [R]: the analytic design of the fast roll channel around the aircraft's roll-rate dynamics
 // ωx / δэл = k_ωx / (T_ωx p + 1) ([R] (1), (3)).
 #include "landsim/stability/transfer_function.hpp"
 

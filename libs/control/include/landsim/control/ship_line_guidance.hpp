@@ -1,22 +1,23 @@
 #pragma once
-// SPEC §14 (last item), [S] §1–§3, Fig. 7: the aircraft flown onto the moving ship's final-approach line (ПП) by
-// the minimum-time bank program of libs/guidance. From the aircraft's horizontal motion, the ship's state (SPEC §4)
-// and the wind, the problem of [S] is formed on the line's axes — the offset Z and air heading ψ relative to the line,
-// the ship and the wind resolved on it by (28), (29) — and `guidance::min_time_program` answers with ±γ0 / 0
-// segments (14). The program assumes the bank jumps; the roll channel (SPEC §6, §7) needs seconds for it, and a turn
-// at γ0 changes the heading by 7°/s at 80 m/s. So each change of bank is commanded early by a lead: half the time the
-// roll reference needs for it within the roll-rate and roll-acceleration limits (the bank's transition is nearly
-// antisymmetric about its mid-point, so its heading change equals that of a jump at the mid-point) plus the roll
-// channel's lag behind its reference. The closed loop re-plans from the current state every `replan_period`, so what
-// the lead leaves over — the transition's asymmetry, the sideslip and the airspeed excursions of the real airframe —
-// is corrected as it builds up (a new plan that reverses the turn in progress must be `replan_hysteresis` faster, or
-// near-ties between turning either way round flip from plan to plan). To leave room for that correction the program
-// is planned at γ0 − `plan_margin`, and the final turn onto the line is flown closed loop: each frame, the bank of the
-// one constant-bank turn that ends on the line (18), within ±γ0. When the roll-out from that turn is due (the lead again), the line-tracking law of
-// lateral_guidance (`line_capture_bank`) takes over for good: it settles on the line without the chattering a
-// re-planned bang-bang program would give at the end.
+// docs/specification.md §14 (last item), [S] §1–§3, Fig. 7: the aircraft flown onto the moving ship's final-approach
+// line (ПП) by the minimum-time bank program of libs/guidance. From the aircraft's horizontal motion, the ship's state
+// (docs/specification.md §4) and the wind, the problem of [S] is formed on the line's axes — the offset Z and air
+// heading ψ relative to the line, the ship and the wind resolved on it by (28), (29) — and `guidance::min_time_program`
+// answers with ±γ0 / 0 segments (14). The program assumes the bank jumps; the roll channel (docs/specification.md §6,
+// §7) needs seconds for it, and a turn at γ0 changes the heading by 7°/s at 80 m/s. So each change of bank is commanded
+// early by a lead: half the time the roll reference needs for it within the roll-rate and roll-acceleration limits (the
+// bank's transition is nearly antisymmetric about its mid-point, so its heading change equals that of a jump at the
+// mid-point) plus the roll channel's lag behind its reference. The closed loop re-plans from the current state every
+// `replan_period`, so what the lead leaves over — the transition's asymmetry, the sideslip and the airspeed excursions
+// of the real airframe — is corrected as it builds up (a new plan that reverses the turn in progress must be
+// `replan_hysteresis` faster, or near-ties between turning either way round flip from plan to plan). To leave room for
+// that correction the program is planned at γ0 − `plan_margin`, and the final turn onto the line is flown closed loop:
+// each frame, the bank of the one constant-bank turn that ends on the line (18), within ±γ0. When the roll-out from
+// that turn is due (the lead again), the line-tracking law of lateral_guidance (`line_capture_bank`) takes over for
+// good: it settles on the line without the chattering a re-planned bang-bang program would give at the end.
 //
-// Axes: world (landing) axes of SPEC §0, ψ positive nose left; the line's axes of [S]: X along the line (towards the
+// Axes: world (landing) axes of docs/specification.md §0, ψ positive nose left; the line's axes of [S]: X along the
+//   line (towards the
 // touchdown point), Z to its right, headings relative to the line positive to the right; the bank γ positive right
 // wing down, which turns the aircraft right, so the program's sign s gives γ = s·γ0.
 #include <Eigen/Core>
@@ -62,10 +63,10 @@ guidance::GuidanceProblem ship_line_problem(const LineRelativeState& r, double b
                                             double along_limit = std::numeric_limits<double>::infinity());
 
 struct ShipLineGuidanceParams {
-  double bank_limit = 30.0 * units::kDeg;  // γ0: SPEC §7 above 100 m (the seed's examples use 35°)
+  double bank_limit = 30.0 * units::kDeg;  // γ0: docs/specification.md §7 above 100 m (the seed's examples use 35°)
   double plan_margin = 5.0 * units::kDeg;  // the program is planned at γ0 − plan_margin
   double replan_period = 1.0;              // s
-  double max_roll_rate = 6.0 * units::kDeg;          // rad/s: the roll reference's limits (SPEC §7, RollLimits)
+  double max_roll_rate = 6.0 * units::kDeg;          // rad/s: the roll reference's limits (docs/specification.md §7, RollLimits)
   double max_roll_acceleration = 3.0 * units::kDeg;  // rad/s²
   double replan_hysteresis = 5.0;          // s: a plan reversing the turn must be this much faster
   double roll_lag = 3.5;                   // s: the roll channel's bank behind its reference (B747, docs/guidance.md)

@@ -1,12 +1,13 @@
 #pragma once
-// SPEC §5, [L] Fig. 3–5: the longitudinal trajectory autopilot flying the nonlinear aircraft — nested loops
-// H → Vy → ny with the one astatic (PI) regulator in the ny loop and the pitch damper, every gain from
+// docs/specification.md §5, [L] Fig. 3–5: the longitudinal trajectory autopilot flying the nonlinear aircraft — nested
+// loops H → Vy → ny with the one astatic (PI) regulator in the ny loop and the pitch damper, every gain from
 // design_autopilot (libs/control/aircraft_design). Discrete time at the frame rate.
 //   Vy_cmd = clamp(k_H (H_cmd − H) + k_HI ∫(H_cmd − H), ±max_climb_rate)   (H mode; or Vy_cmd given: Vy mode)
 //            the height integral (issue 17) runs from when the height is first within height_integral_band of the
 //            command (captured) while the command stays within the band of that one, and not while the climb rate
 //            or the elevator is at its limit: a step's transient stays the P loop's of [L] (64);
-//   ny_cmd = ny_ref / cos γ + V̇y_cmd / g + k_Vy (Vy_cmd − Vy)   (1/cos γ: the lift a banked turn needs)        (V̇y_cmd: the command's own rate, a feedforward
+//   ny_cmd = ny_ref / cos γ + V̇y_cmd / g + k_Vy (Vy_cmd − Vy)   (1/cos γ: the lift a banked turn needs)
+//   (V̇y_cmd: the command's own rate, a feedforward
 //                                                            the flare profile supplies; 0 otherwise)
 //   δ↑ = kΔny (ny_cmd − ny) + kи ∫(ny_cmd − ny) dt − μωz ωz     (δ↑ = −δB, the nose-up elevator; [L] (3), (22))
 //   δB = δB0 − δ↑, limited to the autopilot's authority; the integral stops while the elevator is at its limit.

@@ -1,8 +1,8 @@
 #pragma once
-// Turn coordination (SPEC §7's turns): the rudder takes the sideslip out of a turn — δH = δH_damper − k_β β — within
-// the autopilot's rudder authority about the trim. Without it the B747's adverse yaw and the yaw damping of the turn
-// build sideslip and the dihedral effect mβx holds the roll rate near 1°/s at full aileron (docs/autopilot-design.md,
-// "Localizer capture").
+// Turn coordination (docs/specification.md §7's turns): the rudder takes the sideslip out of a turn — δH = δH_damper −
+// k_β β — within the autopilot's rudder authority about the trim. Without it the B747's adverse yaw and the yaw damping
+// of the turn build sideslip and the dihedral effect mβx holds the roll rate near 1°/s at full aileron
+// (docs/autopilot-design.md, "Localizer capture").
 #include "landsim/control/holds.hpp"
 
 namespace landsim::control {

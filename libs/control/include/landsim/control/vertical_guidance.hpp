@@ -1,15 +1,15 @@
 #pragma once
-// SPEC §5 (the loops flying the nonlinear plant): the vertical guidance that feeds the trajectory autopilot's Vy
-// loop — glideslope tracking (Vy command from the glideslope deviation εr, with the glideslope's own descent rate
-// as feedforward) and the flare (following an exponential height profile down to touchdown); before the glideslope,
-// when given one, the anthropocentric capture path of SPEC §13 (capture_path.hpp):
+// docs/specification.md §5 (the loops flying the nonlinear plant): the vertical guidance that feeds the trajectory
+// autopilot's Vy loop — glideslope tracking (Vy command from the glideslope deviation εr, with the glideslope's own
+// descent rate as feedforward) and the flare (following an exponential height profile down to touchdown); before the
+// glideslope, when given one, the anthropocentric capture path of docs/specification.md §13 (capture_path.hpp):
 //   capture: Vy_cmd = (dH_path/dXg)·Ẋg + k_H (H_path(Xg) − H), until Xg reaches the path's end.
 //   glideslope: Vy_cmd = −V_x tg θгл + k_H ΔH,  ΔH = −d_GS tg εr   (d_GS the range to the glideslope antenna)
 //   flare, from the gear height H_f at t_f: H_cmd(t) = (H_f + H_c) e^{−(t − t_f)/τ} − H_c, with τ = (H_f + H_c)/|Vy_f|
 //   (the profile starts tangent to the path flown) and H_c = v_td H_f / (|Vy_f| − v_td) (it reaches the ground at the
 //   sink rate v_td); Vy_cmd = dH_cmd/dt + k_H (H_cmd − H).
-//   flare along a given path (SPEC §13: the pilot's own flare, over the distance s = Xg − Xg_f flown from its
-//   start): Vy_cmd = (dH_path/ds)·Ẋg + k_H (H_path(s) − H), the path held at its end.
+//   flare along a given path (docs/specification.md §13: the pilot's own flare, over the distance s = Xg − Xg_f flown
+//   from its start): Vy_cmd = (dH_path/ds)·Ẋg + k_H (H_path(s) − H), the path held at its end.
 #include <optional>
 
 #include "landsim/control/capture_path.hpp"
@@ -19,9 +19,9 @@ namespace landsim::control {
 
 enum class VerticalMode { kCapture, kGlideslope, kFlare };
 
-// SPEC §10, [A] §3: the thrust in the flare. R1 throttle proportional to height (from its flare-start value down
-// to idle on the ground), R2 held at its flare-start value, R3 idle, R4 held until the flight-path angle becomes
-// positive, then idle.
+// docs/specification.md §10, [A] §3: the thrust in the flare. R1 throttle proportional to height (from its flare-start
+// value down to idle on the ground), R2 held at its flare-start value, R3 idle, R4 held until the flight-path angle
+// becomes positive, then idle.
 enum class FlareThrust { kR1, kR2, kR3, kR4 };
 
 struct FlareLaw {

@@ -1,8 +1,8 @@
 #pragma once
-// Fixed-frame explicit integration (SPEC §1): classical 4th-order Runge–Kutta at a constant step, no error
-// control, so a run is bit-reproducible; an optional event function is located inside the step by SUNDIALS
-// ARKode's root finding (used for touchdown, SPEC §1). A step that cannot hold the event is done in ARKode
-// ERKStep's arithmetic by hand (its per-step machinery cost as much as the right-hand sides, issue 14); one
+// Fixed-frame explicit integration (docs/specification.md §1): classical 4th-order Runge–Kutta at a constant step, no
+// error control, so a run is bit-reproducible; an optional event function is located inside the step by SUNDIALS
+// ARKode's root finding (used for touchdown, docs/specification.md §1). A step that cannot hold the event is done in
+// ARKode ERKStep's arithmetic by hand (its per-step machinery cost as much as the right-hand sides, issue 14); one
 // whose end is not above zero is done again by ERKStep itself.
 #include <functional>
 #include <memory>

@@ -1,6 +1,6 @@
 #pragma once
-// Body → earth (landing axes) rotation, read off the kinematic equations for Ẋg, Ẏg, Żg of [A] §2 (SPEC §1):
-// [Ẋg Ẏg Żg]ᵀ = R(ψ, ϑ, γ)·[Vx1 Vy1 Vz1]ᵀ.
+// Body → earth (landing axes) rotation, read off the kinematic equations for Ẋg, Ẏg, Żg of [A] §2
+// (docs/specification.md §1): [Ẋg Ẏg Żg]ᵀ = R(ψ, ϑ, γ)·[Vx1 Vy1 Vz1]ᵀ.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>

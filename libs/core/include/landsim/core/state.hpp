@@ -1,6 +1,6 @@
 #pragma once
-// The 12-state vector and 4-control vector of SPEC §1 ([A] §2), in the seed's order and axes (GOST 20058):
-// body x1 forward, y1 up, z1 to the right wing; earth Xg along the runway, Yg up, Zg to the right.
+// The 12-state vector and 4-control vector of docs/specification.md §1 ([A] §2), in the seed's order and axes (GOST
+// 20058): body x1 forward, y1 up, z1 to the right wing; earth Xg along the runway, Yg up, Zg to the right.
 #include <Eigen/Core>
 #include <array>
 #include <string_view>

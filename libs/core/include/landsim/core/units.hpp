@@ -1,5 +1,5 @@
 #pragma once
-// SI inside (SPEC §0); these factors convert the edges (files, reports) exactly once.
+// SI inside (docs/specification.md §0); these factors convert the edges (files, reports) exactly once.
 #include <numbers>
 
 namespace landsim::units {

@@ -1,6 +1,6 @@
 #pragma once
-// The one service runtime (DESIGN libs/dds): a participant on the run's domain from the project's XML profile
-// (loopback only), its topics, and one condition every endpoint signals when something arrives, so a service
+// The one service runtime (docs/architecture.md "libs/dds"): a participant on the run's domain from the project's XML
+// profile (loopback only), its topics, and one condition every endpoint signals when something arrives, so a service
 // waits without spinning. SIGINT/SIGTERM end the wait cleanly. The participant tells who it is in its user data
 // (member.hpp) and keeps the roster of the domain from discovery (roster.hpp): its readers take only the run's
 // samples.

@@ -1,5 +1,5 @@
 #pragma once
-// The end of a process of this host, from the kernel (docs/runtime.md "Liveness"): a service started by hand on the
+// The end of a process of this host, from the kernel (docs/topic-contract.md "Ownership and liveness"): a service started by hand on the
 // orchestrator's host learns of its orchestrator's end within milliseconds, not at the end of its DDS lease (1.5 s,
 // and later on a loaded machine). A Linux pidfd of the member's pid, opened only when that pid is the member — a
 // `landsim` process of this host that started before the member announced itself — so that a pid of another host,

@@ -1,9 +1,9 @@
 #pragma once
-// What every service of a run shares (DESIGN "Processes"): its command line (domain, scenario, name), the
+// What every service of a run shares (docs/architecture.md "Processes"): its command line (domain, scenario, name), the
 // participant, the orchestrator's step grants and stop, events, and the start-up handshake: a service
 // announces "ready" once its endpoints have matched the peers the run's topology gives them (readiness.hpp),
 // and the orchestrator grants the first step only when every service is ready. A service leaves when the run's
-// orchestrator is gone (its DDS lease ran out or it left without a stop: docs/runtime.md "Liveness"), and stands
+// orchestrator is gone (its DDS lease ran out or it left without a stop: docs/topic-contract.md "Ownership and liveness"), and stands
 // down when it finds itself a second claimant of its role; exit_code() then says so.
 #include <chrono>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
-// The per-step inputs of one vehicle, joined by step (DESIGN "Time: lockstep"): one slot per input topic, so a
-// service computes step k from the samples tagged k, never from what happened to arrive.
+// The per-step inputs of one vehicle, joined by step (docs/architecture.md "Time: lockstep"): one slot per input topic,
+// so a service computes step k from the samples tagged k, never from what happened to arrive.
 #include <map>
 #include <tuple>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The topics of a run (DESIGN "Processes and data flow"): each generated IDL type, its topic name, its
+// The topics of a run (docs/architecture.md "Processes and data flow"): each generated IDL type, its topic name, its
 // PubSubType and its QoS profile in deploy/dds/landsim.xml.
 #include "eventsPubSubTypes.h"
 #include "runPubSubTypes.h"

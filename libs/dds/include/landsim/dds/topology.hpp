@@ -1,8 +1,8 @@
 #pragma once
-// The service topology (DESIGN "The topic contract"): which role writes and which reads each topic of a run, in
-// one table (src/topology.cpp). What a run has follows from its scenario (services/common/run_topology.hpp: a ship,
-// a pilot, an anthropocentric vehicle); readiness (readiness.hpp), the orchestrator's process list and the table of
-// docs/topic-contract.md are derived from it.
+// The service topology (docs/architecture.md "The topic contract"): which role writes and which reads each topic of a
+// run, in one table (src/topology.cpp). What a run has follows from its scenario (services/common/run_topology.hpp: a
+// ship, a pilot, an anthropocentric vehicle); readiness (readiness.hpp), the orchestrator's process list and the table
+// of docs/topic-contract.md are derived from it.
 #include <optional>
 #include <string>
 #include <string_view>

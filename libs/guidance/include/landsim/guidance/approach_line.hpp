@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §14, [S] §1 and §3: the final-approach line (ПП) moves with the ship; what the aircraft must fly on it.
-// Ground vectors are resolved on the line's axes by (28), (29): X along the line, Z to its right. On the line
-// the air velocity V, the wind U and the ship's ground velocity W_K satisfy (1): V + U = W'_П i_П + W_K.
+// docs/specification.md §14, [S] §1 and §3: the final-approach line (ПП) moves with the ship; what the aircraft must
+// fly on it. Ground vectors are resolved on the line's axes by (28), (29): X along the line, Z to its right. On the
+// line the air velocity V, the wind U and the ship's ground velocity W_K satisfy (1): V + U = W'_П i_П + W_K.
 #include <Eigen/Core>
 
 namespace landsim::guidance {

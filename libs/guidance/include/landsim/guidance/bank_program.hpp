@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §14, [S] (14) and §2.1 property list: the minimum-time bank program is piecewise constant, ±γ0 or 0, in
-// at most three segments. The program, its characteristic points (the state at each switch) and x_m (13).
+// docs/specification.md §14, [S] (14) and §2.1 property list: the minimum-time bank program is piecewise constant, ±γ0
+// or 0, in at most three segments. The program, its characteristic points (the state at each switch) and x_m (13).
 #include <array>
 #include <string>
 

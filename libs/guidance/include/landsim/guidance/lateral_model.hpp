@@ -1,5 +1,6 @@
 #pragma once
-// SPEC §14, [S] (4)–(6), (11)–(12): lateral and along-line motion relative to the moving line, normalised by (5):
+// docs/specification.md §14, [S] (4)–(6), (11)–(12): lateral and along-line motion relative to the moving line,
+// normalised by (5):
 //   τ = t g/V,  z = Z g/V²,  x = X g/V²,  u = U/V,  w = W_K/V,
 //   dz/dτ = sin ψ + u_z − w_z,  dψ/dτ = tg γ,  dx/dτ = cos ψ + u_x − w_x,  |γ| ≤ γ0.
 // With a piecewise constant bank the motion is known in closed form: turns (15)–(20), straight legs (21)–(23).

@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §14, [S] (7)–(10), (13): bring the aircraft from (Z0, ψ0) onto the moving line (Z = 0, ψ = ψ_П) in minimum
-// time with |γ| ≤ γ0, checking the along-line displacement x_m ≤ x_r. Headings are taken on the circle: the
+// docs/specification.md §14, [S] (7)–(10), (13): bring the aircraft from (Z0, ψ0) onto the moving line (Z = 0, ψ = ψ_П)
+// in minimum time with |γ| ≤ γ0, checking the along-line displacement x_m ≤ x_r. Headings are taken on the circle: the
 // aircraft may turn either way, and arrive on ψ_П + 2πn for any n.
 //
 // The answer is the fastest of every candidate extremal of the maximum principle with at most three segments,

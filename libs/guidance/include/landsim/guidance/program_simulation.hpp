@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §14: the normalised model (6), (12) integrated numerically (core's fixed-step RK4) under a bank program —
-// the check that a program really ends on the line, and the trajectories of [S] Figs. 3–6.
+// docs/specification.md §14: the normalised model (6), (12) integrated numerically (core's fixed-step RK4) under a bank
+// program — the check that a program really ends on the line, and the trajectories of [S] Figs. 3–6.
 #include <vector>
 
 #include "landsim/guidance/bank_program.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §14, [S] §2.6, Table 1: the seed's regions of initial states on the phase plane (z0, ψ0), ψ0 in (−π, π],
-// bounded by the single-turn lines Γ± (24) and the lines Γ∓± (27), and the program each region prescribes,
+// docs/specification.md §14, [S] §2.6, Table 1: the seed's regions of initial states on the phase plane (z0, ψ0), ψ0 in
+// (−π, π], bounded by the single-turn lines Γ± (24) and the lines Γ∓± (27), and the program each region prescribes,
 // built as [S] §2.3–§2.5 build it (no wrap of the heading: the turns the seed draws). Kept to show where the
 // table is slower than the global minimum (docs/guidance.md).
 #include <string>

@@ -1,9 +1,9 @@
 #pragma once
-// SPEC §3: the ILS as the autopilot sees it. Angular deviations from the localizer course and the glideslope
-// ([A]: εr = arctg(Yg/Xg) − θгл, εk = arctg(Zg/Xg), with the range measured from each antenna), their
+// docs/specification.md §3: the ILS as the autopilot sees it. Angular deviations from the localizer course and the
+// glideslope ([A]: εr = arctg(Yg/Xg) − θгл, εk = arctg(Zg/Xg), with the range measured from each antenna), their
 // difference in depth of modulation (DDM, РГМ) — linear inside the course sector, saturated outside — and the
-// navigation Z coordinate of [Z] (the lateral offset from the runway axis). Landing axes of SPEC §0: Xg along the
-// runway (negative on the approach), Yg up, Zg to the right, origin at the aim point.
+// navigation Z coordinate of [Z] (the lateral offset from the runway axis). Landing axes of docs/specification.md §0:
+// Xg along the runway (negative on the approach), Yg up, Zg to the right, origin at the aim point.
 // The beams as received carry the ground station's misalignment (scenario key `ils:`, docs/scenario-file.md "ILS"):
 // every deviation here is the received one; the true path (the published angle through the antenna, the runway
 // axis) stays glideslope_height and Zg, for the evaluation.

@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §11: the direct problem of the glideslope capture — from x(0) = x0 (e.g. [A] Table 1, point H1) fly
-// the controls θ on a ControlGrid for a fixed time tf; the criterion J of [A] (1) and the terminal constraints Ψ.
+// docs/specification.md §11: the direct problem of the glideslope capture — from x(0) = x0 (e.g. [A] Table 1, point H1)
+// fly the controls θ on a ControlGrid for a fixed time tf; the criterion J of [A] (1) and the terminal constraints Ψ.
 // The forward pass and the backward adjoint pass ([A] (6), (7) and the influence functions R) are CVODES
 // forward/adjoint integrations (CVodeF, CVodeB) with quadratures:
 //   forward   ẋ = f(x, u(t)),                          x(0) = x0,      J_L = ∫ L dt (quadrature)

@@ -1,6 +1,6 @@
 #pragma once
-// The discretised control of SPEC §11: u(t) piecewise linear on a uniform grid of N intervals over [0, tf]
-// (continuous, so the forward and adjoint integrations see no jumps). The parameters θ are the node values,
+// The discretised control of docs/specification.md §11: u(t) piecewise linear on a uniform grid of N intervals over [0,
+// tf] (continuous, so the forward and adjoint integrations see no jumps). The parameters θ are the node values,
 // node-major: θ[4·k + j] = u_j(t_k), t_k = k·tf/N. ∂u(t)/∂θ is the hat function φ_k(t).
 #include <Eigen/Core>
 

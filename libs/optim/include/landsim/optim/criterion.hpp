@@ -1,11 +1,11 @@
 #pragma once
-// SPEC §11, [A] (1): the pilot's criterion of the glideslope capture and its terminal constraints.
+// docs/specification.md §11, [A] (1): the pilot's criterion of the glideslope capture and its terminal constraints.
 //   J = Φ(x(tf)) + ∫ L(x, u) dt,
 //   Φ = k1·εr²(tf) + k2·εk²(tf),
 //   L = k3·(ωz1·Vx1)² + k4·(δT − δT0)² + k5·(δB − δB0)² + k6·(δH − δH0)² + k7·(δэ − δэ0)²
-// (the printed ωz1·Vz1 in (1) is a misprint for ωz1·Vx1, SPEC §11, cf. J3), and
+// (the printed ωz1·Vz1 in (1) is a misprint for ωz1·Vx1, docs/specification.md §11, cf. J3), and
 //   Ψ = (Vz1, ωx1, ωy1, ωz1, γ)(tf) = 0.
-// εr, εk are the angular deviations of [A] (SPEC §3, libs/nav): εr = atan(Yg/(xgs − Xg)) − θгл,
+// εr, εk are the angular deviations of [A] (docs/specification.md §3, libs/nav): εr = atan(Yg/(xgs − Xg)) − θгл,
 // εk = atan(Zg/(xloc − Xg)), with the antennas at the aim point by default (the seed's form).
 #include <Eigen/Core>
 #include <array>
@@ -16,12 +16,13 @@
 namespace landsim::optim {
 
 inline constexpr int kConstraintSize = 5;
-// The states Ψ fixes at tf, in the order of [A] §2 (SPEC §11).
+// The states Ψ fixes at tf, in the order of [A] §2 (docs/specification.md §11).
 inline constexpr std::array<int, kConstraintSize> kConstrainedStates{kVz, kWx, kWy, kWz, kGamma};
 using ConstraintVector = Eigen::Matrix<double, kConstraintSize, 1>;
 
 struct CriterionWeights {
-  // The seed's identified pilot ([A] §2, SPEC §11). k3 < 0 rewards normal acceleration: see docs/optimization.md.
+  // The seed's identified pilot ([A] §2, docs/specification.md §11). k3 < 0 rewards normal acceleration: see
+  // docs/optimization.md.
   double k1 = 50, k2 = 50, k3 = -5.72e-2, k4 = 1.0, k5 = 1.85e-1, k6 = 1.85e-1, k7 = 4.77e-3;
 
   // The seed's weights with k3 → |k3|: J3 then penalises the normal acceleration, as [A]'s text says ("the pilot

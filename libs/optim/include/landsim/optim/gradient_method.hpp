@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §11, [A] (2)–(7) after Bryson & Ho (Applied Optimal Control, §7.4): the gradient-projection method with
-// terminal constraints, on the control parameters θ of a ControlGrid. With the metric W (m × m, per control) and
-// its parameter form W_θ = W ⊗ diag(∫φ_k dt) (the lumped ∫…W⁻¹…dt of [A]), g = dJ/dθ, G = dΨ/dθ:
+// docs/specification.md §11, [A] (2)–(7) after Bryson & Ho (Applied Optimal Control, §7.4): the gradient-projection
+// method with terminal constraints, on the control parameters θ of a ControlGrid. With the metric W (m × m, per
+// control) and its parameter form W_θ = W ⊗ diag(∫φ_k dt) (the lumped ∫…W⁻¹…dt of [A]), g = dJ/dθ, G = dΨ/dθ:
 //   I_JJ = gᵀ W_θ⁻¹ g,   I_ΨΨ = G W_θ⁻¹ Gᵀ,   I_JΨ = I_ΨJᵀ = gᵀ W_θ⁻¹ Gᵀ,
 //   ν = −I_ΨΨ⁻¹ (δΨ + I_ΨJ),   δΨ = −ε·Ψ,   δθ = −W_θ⁻¹ (g + Gᵀ ν)
 // ([A]: δu(t) = −W⁻¹ (∂L/∂u + [p + R ν]ᵀ ∂f/∂u)ᵀ). W_θ = W0_θ / s: the step scale s sets the cost-descent part

@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §12: what one record can identify at all, whatever the method — the Cramér–Rao bound on the pilot's weights.
-// The record is the pilot's optimal capture (§11) sampled with Gaussian sensor noise; its mean is y(k, x0), the
-// direct problem's solution simulated at the samples, so the Fisher information of the weights is
+// docs/specification.md §12: what one record can identify at all, whatever the method — the Cramér–Rao bound on the
+// pilot's weights. The record is the pilot's optimal capture (§11) sampled with Gaussian sensor noise; its mean is y(k,
+// x0), the direct problem's solution simulated at the samples, so the Fisher information of the weights is
 // F = Σ_samples Σ_channels (∂y/∂ln k_i)(∂y/∂ln k_j) / σ², and any unbiased estimate of ln k_i has a variance of at
 // least (F⁻¹)_ii. The start x0 is a nuisance parameter the record measures with the same noise (its 12 columns are
 // in F as well); the bound with x0 known is given beside it. The criterion's scale is not identifiable (a multiple of

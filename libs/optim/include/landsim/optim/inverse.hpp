@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §12, [A] §2: identifying the pilot's criterion from a record x(t), u(t) of a glideslope capture.
-// For trial weights k and multipliers ν, p(t) is integrated backwards along the record from (6), (7) and
+// docs/specification.md §12, [A] §2: identifying the pilot's criterion from a record x(t), u(t) of a glideslope
+// capture. For trial weights k and multipliers ν, p(t) is integrated backwards along the record from (6), (7) and
 //   I = ([−∂Φ/∂t + H]tf)² + ∫ Σ_i (∂H/∂u_i)² dt                                   (8)
 // is minimised by Rosenbrock's method. As implemented:
 // - tf is fixed in our direct problem (§11), so the transversality term [−∂Φ/∂t + H]tf is no condition of

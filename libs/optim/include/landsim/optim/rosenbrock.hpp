@@ -1,9 +1,9 @@
 #pragma once
 // Rosenbrock's method of rotating coordinates (H. H. Rosenbrock, "An automatic method for finding the greatest
-// or least value of a function", Computer J. 3, 1960), the search of [A] §2 for the inverse problem (SPEC §12).
-// Derivative-free: n orthonormal directions, one step length each; a trial along a direction that lowers f
-// is a success (the step grows by `expansion`), otherwise a failure (the step reverses and shrinks by
-// `contraction`). A stage ends when every direction has had a success and a failure; the directions are then
+// or least value of a function", Computer J. 3, 1960), the search of [A] §2 for the inverse problem
+// (docs/specification.md §12). Derivative-free: n orthonormal directions, one step length each; a trial along a
+// direction that lowers f is a success (the step grows by `expansion`), otherwise a failure (the step reverses and
+// shrinks by `contraction`). A stage ends when every direction has had a success and a failure; the directions are then
 // rotated onto the stage's progress (Gram–Schmidt, here by Householder QR) so the first points along it.
 // Bounds are the caller's business (a penalty or a change of variables inside f).
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// SPEC §9 ([A] §3): the compensatory-tracking pilot,
+// docs/specification.md §9 ([A] §3): the compensatory-tracking pilot,
 //   T_D·dΔδ/dt + Δδ = K·[T1·dΔh(t − τ)/dt + Δh(t − τ)],
 // i.e. Δδ = K·(T1·p + 1)/(T_D·p + 1)·e^(−τp)·Δh: a lead T1 (the pilot's adaptation to the task), a neuromuscular lag
 // T_D, a reaction delay τ and a gain K (K_stab on the glideslope, K_y in the flare).
@@ -22,7 +22,8 @@ struct CompensatoryParameters {
 class CompensatoryPilot {
  public:
   // Checks only that the model is well posed (T_D > 0, T1 ≥ 0, τ ≥ 0, all finite, dt > 0); the task ranges of
-  // SPEC §9 are checked by the task pilots (parameter_ranges.hpp). Starts at rest: zero history, zero output.
+  // docs/specification.md §9 are checked by the task pilots (parameter_ranges.hpp). Starts at rest: zero history, zero
+  // output.
   CompensatoryPilot(const CompensatoryParameters& p, double dt);
 
   // Frame k: the measured deviation Δh(t_k) (m) → the output Δδ(t_k), to be held over [t_k, t_k+1).

@@ -1,9 +1,9 @@
 #pragma once
-// SPEC §9 ([A] §3): the flare below H_flare, the same compensatory structure on
+// docs/specification.md §9 ([A] §3): the flare below H_flare, the same compensatory structure on
 //   Δh2 = h − H_flare,   δB = δB_trim(θ = −3°, h = H_flare) + Δδ_flare,   gain K_y (0.075…3.0).
 // Below H_flare Δh2 < 0, so a positive K_y pulls (δB decreases: trailing edge up, nose up).
-// Unit of K_y: rad of elevator per metre (SI, SPEC §0); the seed's range 0.075…3.0 is read in degrees per metre
-// (docs/pilot-landing.md).
+// Unit of K_y: rad of elevator per metre (SI, docs/specification.md §0); the seed's range 0.075…3.0 is read in degrees
+// per metre (docs/pilot-landing.md).
 #include "landsim/pilot/compensatory_pilot.hpp"
 
 namespace landsim::pilot {

@@ -1,10 +1,10 @@
 #pragma once
-// SPEC §10, [A] §3: the allowable flare-height zone [H_min, H_max] of a pilot (T_D, T1, τ), a thrust law Ri and a gain
-// K_y — the flare-start heights from which the touchdown is within the tolerances (below H_min the sink rate is too
-// high, above H_max the touchdown too long; a flare that bleeds the speed is out at any height) — and the optimum max
-// ΔH_allowable / H_opt over (Ri, K_y), H_opt the zone's centre. Directed search, not a blind grid: a coarse scan of
-// heights, bisection on each edge of the widest interval that passes; golden-section search on log K_y per law. The
-// flights themselves are the caller's (a FlareTrialFunction), so the search stays pure.
+// docs/specification.md §10, [A] §3: the allowable flare-height zone [H_min, H_max] of a pilot (T_D, T1, τ), a thrust
+// law Ri and a gain K_y — the flare-start heights from which the touchdown is within the tolerances (below H_min the
+// sink rate is too high, above H_max the touchdown too long; a flare that bleeds the speed is out at any height) — and
+// the optimum max ΔH_allowable / H_opt over (Ri, K_y), H_opt the zone's centre. Directed search, not a blind grid: a
+// coarse scan of heights, bisection on each edge of the widest interval that passes; golden-section search on log K_y
+// per law. The flights themselves are the caller's (a FlareTrialFunction), so the search stays pure.
 #include <functional>
 #include <vector>
 

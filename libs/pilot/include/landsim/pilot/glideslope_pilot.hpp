@@ -1,5 +1,5 @@
 #pragma once
-// SPEC §9 ([A] §3): the pilot tracking the glideslope, the compensatory model on the height deviation
+// docs/specification.md §9 ([A] §3): the pilot tracking the glideslope, the compensatory model on the height deviation
 //   Δh1 = h − h_glideslope,   δB = δB_trim(θ = −3°) + Δδ_stab,   Δδ_stab from CompensatoryPilot with K = K_stab.
 // Signs (docs/conventions.md): δB positive trailing edge down gives a nose-down moment, so above the glideslope
 // (Δh > 0) a positive K_stab pushes: K_stab > 0 is the stabilising sign.

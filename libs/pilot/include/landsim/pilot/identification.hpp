@@ -1,9 +1,9 @@
 #pragma once
-// SPEC §9 ([A] §3: "the values of T_D, T1, τ for a given pilot are estimated on board on test segments of the glideslope
-// by parametric identification"): (T_D, T1, τ, K) of the compensatory model from a recorded segment, by output-error
-// least squares. The model output is linear in (K, K·T1, the lag state at the start of the fit) for fixed (T_D, τ), so
-// those are eliminated by linear least squares (variable projection) and the projected output error is minimised over
-// (T_D, τ): a coarse grid, then Levenberg–Marquardt (Eigen). Method and accuracy: docs/pilot.md.
+// docs/specification.md §9 ([A] §3: "the values of T_D, T1, τ for a given pilot are estimated on board on test segments
+// of the glideslope by parametric identification"): (T_D, T1, τ, K) of the compensatory model from a recorded segment,
+// by output-error least squares. The model output is linear in (K, K·T1, the lag state at the start of the fit) for
+// fixed (T_D, τ), so those are eliminated by linear least squares (variable projection) and the projected output error
+// is minimised over (T_D, τ): a coarse grid, then Levenberg–Marquardt (Eigen). Method and accuracy: docs/pilot.md.
 #include <cstddef>
 #include <vector>
 

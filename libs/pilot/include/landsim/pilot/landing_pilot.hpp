@@ -1,10 +1,10 @@
 #pragma once
-// SPEC §9, §10, §13: the modelled pilot flying the whole landing, as the pilot service and the in-process runner
-// run him — always computing what he would do, flying when he has taken over:
+// docs/specification.md §9, §10, §13: the modelled pilot flying the whole landing, as the pilot service and the
+// in-process runner run him — always computing what he would do, flying when he has taken over:
 //   elevator: the glideslope pilot on Δh1 = h − h_glideslope; below H_flare the flare pilot on Δh2 = h − H_flare,
 //             from the trim elevator (the seed's δB = δB_trim + Δδ_упр);
 //   throttle: the approach speed held as the autothrottle holds it (the seed models only the elevator) until
-//             H_flare, then the flare thrust law R1…R4 (SPEC §10);
+//             H_flare, then the flare thrust law R1…R4 (docs/specification.md §10);
 //   aileron:  the lateral pilot's bank command on Z, flown by the holds' bank law; rudder: the yaw damper and turn
 //             coordination (the airframe's own systems stay on when the pilot flies).
 // The glideslope deviation is the aircraft's (its Yg against the ILS path at its Xg); the flare height is the
@@ -48,12 +48,13 @@ class LandingPilot {
   Controls step(const control::AutolandMeasurement& m);
   // He takes over at this frame: the throttle lever is where the automatics left it (`flown`), and his throttle goes
   // on from there (his speed law's integral aligned to the lever, or his flare law through the lever); the elevator
-  // and aileron are his models' (no bumpless transfer: the difference is the takeover transient of SPEC §13). The
-  // throttle is continuous except where his law idles (R3, R4 once latched).
+  // and aileron are his models' (no bumpless transfer: the difference is the takeover transient of
+  // docs/specification.md §13). The throttle is continuous except where his law idles (R3, R4 once latched).
   Controls take_over(const Controls& flown);
   // Issue 17: he goes back to these models after flying a plan of his own (the §11 regulator) whose last controls were
   // `flown`: as take_over for the throttle, and the glideslope model aligned to the plan's elevator (his delay line
-  // kept, SPEC §9), so that the elevator goes on from where the plan left it. Returns this frame's controls.
+  // kept, docs/specification.md §9), so that the elevator goes on from where the plan left it. Returns this frame's
+  // controls.
   Controls resume_from(const Controls& flown);
   bool flaring() const { return flaring_; }
   const PilotSettings& settings() const { return s_; }

@@ -1,9 +1,10 @@
 #pragma once
-// SPEC §9: the lateral pilot, the compensatory structure of [A] §3 on the localizer lateral deviation Z (m, the
-// navigation Z coordinate of SPEC §3, Zg positive right of the centreline), producing a bank-angle command:
+// docs/specification.md §9: the lateral pilot, the compensatory structure of [A] §3 on the localizer lateral deviation
+// Z (m, the navigation Z coordinate of docs/specification.md §3, Zg positive right of the centreline), producing a
+// bank-angle command:
 //   Δδ = K·(T1·p + 1)/(T_D·p + 1)·e^(−τp)·Z,   γ_cmd = −Δδ, limited to ±bank_limit.
-// Signs (SPEC §0): γ positive right wing down turns the aircraft right (towards +Zg), so right of the centreline
-// (Z > 0) the pilot banks left (γ_cmd < 0): K > 0 is the stabilising sign. Bank → Z is a double integrator
+// Signs (docs/specification.md §0): γ positive right wing down turns the aircraft right (towards +Zg), so right of the
+// centreline (Z > 0) the pilot banks left (γ_cmd < 0): K > 0 is the stabilising sign. Bank → Z is a double integrator
 // (Z̈ ≈ g·γ for a small heading error), so the loop needs the lead to exceed the lag (T1 > T_D, docs/pilot.md).
 #include "landsim/core/units.hpp"
 #include "landsim/pilot/compensatory_pilot.hpp"

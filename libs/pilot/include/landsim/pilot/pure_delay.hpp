@@ -1,7 +1,8 @@
 #pragma once
-// SPEC §9 ([A] §3): the pilot's reaction delay τ, the "Δh(t − τ)" of the compensatory model, on the caller's fixed
-// frame step dt. A ring buffer of past inputs; for τ not a multiple of dt the delayed value is interpolated linearly
-// between the two samples that bracket t − τ (exact for multiples of dt, and for inputs linear over a frame).
+// docs/specification.md §9 ([A] §3): the pilot's reaction delay τ, the "Δh(t − τ)" of the compensatory model, on the
+// caller's fixed frame step dt. A ring buffer of past inputs; for τ not a multiple of dt the delayed value is
+// interpolated linearly between the two samples that bracket t − τ (exact for multiples of dt, and for inputs linear
+// over a frame).
 #include <cstddef>
 #include <vector>
 

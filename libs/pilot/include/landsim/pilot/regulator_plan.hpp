@@ -1,7 +1,8 @@
 #pragma once
-// Issue 17, SPEC §11–§13: the plan of the pilot who takes over during the glideslope capture — his §11 optimal
-// controls, re-solved from the state of the takeover (sim::pilot_regulator_plan; in a distributed run landsim-trajopt's
-// `pilot_regulator`, docs/trajopt.md), piecewise linear between nodes t_k = k·tf/N after the takeover's time.
+// Issue 17, docs/specification.md §11–§13: the plan of the pilot who takes over during the glideslope capture — his §11
+// optimal controls, re-solved from the state of the takeover (sim::pilot_regulator_plan; in a distributed run
+// landsim-trajopt's `pilot_regulator`, docs/trajopt.md), piecewise linear between nodes t_k = k·tf/N after the
+// takeover's time.
 #include <vector>
 
 #include "landsim/core/state.hpp"

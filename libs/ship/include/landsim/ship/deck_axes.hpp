@@ -1,11 +1,11 @@
 #pragma once
-// The landing axes of the deck (SPEC §0's runway axes carried by the ship of SPEC §4): origin at the ship's
-// touchdown point, X along the final-approach line's heading ψK + Δψ_ПK, Y up, Z to the right. The ship moves
-// straight at constant speed, so these axes are inertial: an aircraft's air-relative motion is the same in them,
-// and the automatic landing of SPEC §5–§7, written for a runway at rest, lands on the deck when it is given the
-// position, heading and ground velocity in them (the air mass then moves at wind − ship velocity: a headwind of WK
-// on a line along the centreline). Rotation about the vertical only: attitudes other than ψ, body rates and body
-// velocities' magnitudes are unchanged (docs/ship-landing.md).
+// The landing axes of the deck (docs/specification.md §0's runway axes carried by the ship of docs/specification.md
+// §4): origin at the ship's touchdown point, X along the final-approach line's heading ψK + Δψ_ПK, Y up, Z to the
+// right. The ship moves straight at constant speed, so these axes are inertial: an aircraft's air-relative motion is
+// the same in them, and the automatic landing of docs/specification.md §5–§7, written for a runway at rest, lands on
+// the deck when it is given the position, heading and ground velocity in them (the air mass then moves at wind − ship
+// velocity: a headwind of WK on a line along the centreline). Rotation about the vertical only: attitudes other than ψ,
+// body rates and body velocities' magnitudes are unchanged (docs/ship-landing.md).
 #include <Eigen/Core>
 #include <cmath>
 
@@ -19,8 +19,8 @@ struct DeckRelative {
   double heading = 0;        // ψ relative to the approach line, rad, in (−π, π]
 };
 
-// The unit vectors of a line of heading ψL in the world axes. ψ positive nose left (SPEC §0): along the line
-// (cos ψL, 0, −sin ψL), to its right (sin ψL, 0, cos ψL).
+// The unit vectors of a line of heading ψL in the world axes. ψ positive nose left (docs/specification.md §0): along
+// the line (cos ψL, 0, −sin ψL), to its right (sin ψL, 0, cos ψL).
 struct LineAxes {
   Eigen::Vector3d along, right;
 };

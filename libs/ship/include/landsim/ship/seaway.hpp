@@ -1,5 +1,6 @@
 #pragma once
-// The seaway and the ship's motion in it (issue 17, docs/ship-landing.md "Deck motion"; beyond the seed, SPEC §4):
+// The seaway and the ship's motion in it (issue 17, docs/ship-landing.md "Deck motion"; beyond the seed,
+// docs/specification.md §4):
 // - the sea: the Bretschneider (ITTC, modified Pierson–Moskowitz) spectrum of a significant height Hs and a peak
 //   period Tp, S(ω) = 5/16 · Hs² ωp⁴ ω⁻⁵ · exp(−5/4 · (ωp/ω)⁴), whose zeroth moment is Hs²/16; the sea state's Hs and
 //   most probable Tp from the open-ocean table of Bales (1983) for the North Atlantic (sea_state());

@@ -1,7 +1,7 @@
 #pragma once
-// The ship (SPEC §4, [S] eq. 28–29): straight motion at constant course ψK and ground speed WK with drift angle
-// α (track = ψK + α); the final-approach line passes through the touchdown point at the bearing Δψ_ПK from the
-// ship's centreline and moves with it. Deck motion is beyond the seed: off unless the ship has a seaway (issue 17,
+// The ship (docs/specification.md §4, [S] eq. 28–29): straight motion at constant course ψK and ground speed WK with
+// drift angle α (track = ψK + α); the final-approach line passes through the touchdown point at the bearing Δψ_ПK from
+// the ship's centreline and moves with it. Deck motion is beyond the seed: off unless the ship has a seaway (issue 17,
 // seaway.hpp), then its heave, pitch and roll ride on the straight motion.
 #include <Eigen/Core>
 #include <cmath>
@@ -29,8 +29,8 @@ struct ShipState {
   DeckMotion motion;                // heave, pitch, roll about the straight motion (zero in still water)
 };
 
-// A state as the run's files keep it (the control services' input journal, the recorder's checkpoint): t, the touchdown point,
-// the velocity, the course, the approach heading and the deck motion's eight values, in this order.
+// A state as the run's files keep it (the control services' input journal, the recorder's checkpoint): t, the touchdown
+// point, the velocity, the course, the approach heading and the deck motion's eight values, in this order.
 inline constexpr int kShipStateValues = 17;
 inline void write_values(const ShipState& s, double* out) {
   const DeckMotion& m = s.motion;

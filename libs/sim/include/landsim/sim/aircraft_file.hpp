@@ -1,5 +1,5 @@
 #pragma once
-// deploy/aircraft/*.yaml → airframe::Aircraft (SPEC §1). The format is in docs/aircraft-file.md.
+// deploy/aircraft/*.yaml → airframe::Aircraft (docs/specification.md §1). The format is in docs/aircraft-file.md.
 #include <string>
 
 #include "landsim/airframe/aircraft.hpp"

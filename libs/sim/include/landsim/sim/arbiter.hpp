@@ -1,10 +1,10 @@
 #pragma once
-// Who flies frame k (SPEC §13's takeover), decided once, by the plant, before it publishes state k: the decision goes
-// out as VehicleState.engaged and a "takeover" event, and each control source reads it (docs/topic-contract.md).
-// The autopilot flies until the takeover is due — at a time, below a main-gear height, or when the autoland has
-// entered a mode (its mode after step k − 1, Controls(k − 1).mode) — and only while there is an automatic flight to
-// take over from (the holds, or an autoland flying); from then on the pilot. A vehicle with a pilot and nothing
-// automatic is his from step 0.
+// Who flies frame k (docs/specification.md §13's takeover), decided once, by the plant, before it publishes state k:
+// the decision goes out as VehicleState.engaged and a "takeover" event, and each control source reads it
+// (docs/topic-contract.md). The autopilot flies until the takeover is due — at a time, below a main-gear height, or
+// when the autoland has entered a mode (its mode after step k − 1, Controls(k − 1).mode) — and only while there is an
+// automatic flight to take over from (the holds, or an autoland flying); from then on the pilot. A vehicle with a pilot
+// and nothing automatic is his from step 0.
 #include <optional>
 #include <string_view>
 

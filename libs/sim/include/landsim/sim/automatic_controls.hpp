@@ -1,9 +1,9 @@
 #pragma once
-// The autopilot's part of frame k (DESIGN data flow step 3): one vehicle's automatic controls from its
-// ControlInputs, in one automatic mode — open loop, the holds, the runway autoland (SPEC §5–§7), the ship approach
-// (§14), or the deck landing (the ship approach, then the autoland in the deck's axes: docs/ship-landing.md) — plus
-// the scenario's open-loop script. Built at step 0 from what the topics give: the loops designed at the state and
-// trim controls of step 0, in the air the aircraft was trimmed in.
+// The autopilot's part of frame k (docs/architecture.md "Processes and data flow" step 3): one vehicle's automatic
+// controls from its ControlInputs, in one automatic mode — open loop, the holds, the runway autoland
+// (docs/specification.md §5–§7), the ship approach (§14), or the deck landing (the ship approach, then the autoland in
+// the deck's axes: docs/ship-landing.md) — plus the scenario's open-loop script. Built at step 0 from what the topics
+// give: the loops designed at the state and trim controls of step 0, in the air the aircraft was trimmed in.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -14,8 +14,8 @@
 
 namespace landsim::sim {
 
-// The desired trajectory of an anthropocentric autoland (SPEC §13, control::DesiredTrajectory), solved once per run:
-// in process by the library (desired_trajectory.hpp's desired_trajectory_solver), in a distributed run by
+// The desired trajectory of an anthropocentric autoland (docs/specification.md §13, control::DesiredTrajectory), solved
+// once per run: in process by the library (desired_trajectory.hpp's desired_trajectory_solver), in a distributed run by
 // landsim-trajopt on the autopilot's request.
 using DesiredTrajectorySolver = std::function<control::DesiredTrajectory(const Vehicle& as_flown)>;
 

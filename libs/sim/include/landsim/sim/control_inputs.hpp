@@ -1,8 +1,9 @@
 #pragma once
-// What a control source is given at step k (DESIGN data flow step 3, docs/topic-contract.md): every quantity from the
-// role that owns it — the state and the controls flown over frame k − 1 from the plant (VehicleState), the air at the
-// vehicle from the atmosphere (AirData), the ship from the ship (ShipState), and whether this source flies frame k
-// (the plant's arbitration). The in-process runner fills it from the same step functions.
+// What a control source is given at step k (docs/architecture.md "Processes and data flow" step 3,
+// docs/topic-contract.md): every quantity from the role that owns it — the state and the controls flown over frame k −
+// 1 from the plant (VehicleState), the air at the vehicle from the atmosphere (AirData), the ship from the ship
+// (ShipState), and whether this source flies frame k (the plant's arbitration). The in-process runner fills it from the
+// same step functions.
 #include <optional>
 
 #include "landsim/atmosphere/wind_field.hpp"

@@ -1,8 +1,8 @@
 #pragma once
 // The landing on the moving deck (docs/ship-landing.md): a vehicle with `ship_approach` and `autoland` is flown onto
-// the ship's line by the minimum-time program of SPEC §14, then landed by the autoland of SPEC §5–§7 in the deck's
-// landing axes (ship/deck_axes.hpp). What the autoland and the pilot measure, and what the touchdown evaluation of
-// SPEC §15 reads, are taken in those axes.
+// the ship's line by the minimum-time program of docs/specification.md §14, then landed by the autoland of
+// docs/specification.md §5–§7 in the deck's landing axes (ship/deck_axes.hpp). What the autoland and the pilot measure,
+// and what the touchdown evaluation of docs/specification.md §15 reads, are taken in those axes.
 #include "landsim/airframe/dynamics.hpp"
 #include "landsim/control/autoland.hpp"
 #include "landsim/ship/ship.hpp"
@@ -10,10 +10,10 @@
 
 namespace landsim::sim {
 
-// The air of the vehicle's nominal landing, in the axes of the landing (SPEC §13's desired trajectory and the pilot's
-// trims are made in it): still air for a runway; for the deck, the still air as it moves over the deck, −WK in the
-// deck's axes (the ship's own headwind, and across the line what its drift and the angled line give): the vehicle's
-// nominal_wind, set by the scenario.
+// The air of the vehicle's nominal landing, in the axes of the landing (docs/specification.md §13's desired trajectory
+// and the pilot's trims are made in it): still air for a runway; for the deck, the still air as it moves over the deck,
+// −WK in the deck's axes (the ship's own headwind, and across the line what its drift and the angled line give): the
+// vehicle's nominal_wind, set by the scenario.
 airframe::Environment nominal_air(const Scenario& s, const Vehicle& v);
 
 // The measurement with position, heading and ground velocity in the deck's axes (air data and attitudes unchanged).

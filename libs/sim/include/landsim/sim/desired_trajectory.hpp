@@ -1,9 +1,9 @@
 #pragma once
-// SPEC §13, [A]: the anthropocentric desired trajectory — the one the modelled pilot would fly — handed to the
-// autoland: glideslope tracking as he flies it (the glideslope), and the flare from his optimum flare height H_opt
-// with his thrust law, in the exponential shape of [A] (an exponential from H_flare) matched to the touchdown sink
-// rate of his own flare; and his glideslope capture, the §11 optimal capture with the identified criterion (§12),
-// flown by the autoland as a path (docs/pilot-landing.md, "The pilot's glideslope capture").
+// docs/specification.md §13, [A]: the anthropocentric desired trajectory — the one the modelled pilot would fly —
+// handed to the autoland: glideslope tracking as he flies it (the glideslope), and the flare from his optimum flare
+// height H_opt with his thrust law, in the exponential shape of [A] (an exponential from H_flare) matched to the
+// touchdown sink rate of his own flare; and his glideslope capture, the §11 optimal capture with the identified
+// criterion (§12), flown by the autoland as a path (docs/pilot-landing.md, "The pilot's glideslope capture").
 #include <functional>
 
 #include "landsim/control/capture_path.hpp"
@@ -23,8 +23,9 @@ struct PilotFlare {
   control::FlareLaw law;       // the autoland's flare: H_opt, his thrust law, his touchdown sink rate
   double touchdown_sink = 0;   // m/s, of his nominal flare
   double touchdown_past_threshold = 0;  // m
-  // His flare's path (SPEC §13): the main gear's height over the distance from where it came below H_opt, every
-  // kFlarePathFrames frames to the touchdown, the slope dH/dXg by central differences (one-sided at the ends).
+  // His flare's path (docs/specification.md §13): the main gear's height over the distance from where it came below
+  // H_opt, every kFlarePathFrames frames to the touchdown, the slope dH/dXg by central differences (one-sided at the
+  // ends).
   control::CapturePath path;
 };
 
@@ -44,18 +45,18 @@ struct PilotCapture {
   int solves = 1;                 // §11 solutions computed to find the lead
 };
 
-// SPEC §11 as the modelled pilot solves it: from x0 with the criterion the §12 inverse problem identifies (the
-// seed's weights with k3 → |k3|, CriterionWeights::seed_with_load_penalty, docs/optimization.md), tf = 30 s, N = 10,
-// the deviations from `ils`, the scenario's density law and model options. Throws what optim::glideslope_capture
-// throws (no trim on the glide path at x0's speed and height).
+// docs/specification.md §11 as the modelled pilot solves it: from x0 with the criterion the §12 inverse problem
+// identifies (the seed's weights with k3 → |k3|, CriterionWeights::seed_with_load_penalty, docs/optimization.md), tf =
+// 30 s, N = 10, the deviations from `ils`, the scenario's density law and model options. Throws what
+// optim::glideslope_capture throws (no trim on the glide path at x0's speed and height).
 optim::CaptureProblem pilot_capture_problem(const Scenario& s, const Vehicle& v, const State& x0,
                                             const nav::IlsGeometry& ils);
 // Its solution by the quasi-Newton gradient method from the balance controls (300 iterations at most).
 optim::GradientResult solve_pilot_capture(const optim::CaptureProblem& p, const CaptureProgress& progress = {});
 
-// SPEC §13: the §11 capture from the autoland's nominal capture state — level trim at its altitude and airspeed, on
-// the localizer and the course, in still air, `lead` before the glideslope comes down to that altitude — with the
-// criterion the §12 inverse problem identifies from the synthetic pilot: the seed's weights with k3 → |k3|
+// docs/specification.md §13: the §11 capture from the autoland's nominal capture state — level trim at its altitude and
+// airspeed, on the localizer and the course, in still air, `lead` before the glideslope comes down to that altitude —
+// with the criterion the §12 inverse problem identifies from the synthetic pilot: the seed's weights with k3 → |k3|
 // (CriterionWeights::seed_with_load_penalty, docs/optimization.md). tf = 30 s, N = 10, quasi-Newton metric.
 // Throws std::invalid_argument without an autoland, std::runtime_error if the gradient method does not converge.
 PilotCapture pilot_capture_from(const Scenario& s, const Vehicle& v, double lead, const CaptureProgress& progress = {});

@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §10: one flare flown by the modelled pilot on the nonlinear aircraft — on the glideslope from `lead` metres
-// above the flare height, the flare from there with the law and K_y asked — judged against the zone's tolerances:
-// the trial function the flare-zone search of libs/pilot calls (docs/pilot-landing.md).
+// docs/specification.md §10: one flare flown by the modelled pilot on the nonlinear aircraft — on the glideslope from
+// `lead` metres above the flare height, the flare from there with the law and K_y asked — judged against the zone's
+// tolerances: the trial function the flare-zone search of libs/pilot calls (docs/pilot-landing.md).
 #include "landsim/core/units.hpp"
 #include "landsim/pilot/flare_zone.hpp"
 #include "landsim/sim/runner.hpp"
@@ -19,8 +19,8 @@ struct FlareTrialSetup {
   double max_speed_loss = 10.0 * units::kKnot;
 };
 
-// The zone's tolerances: the touchdown distances of SPEC §15 with a normal landing's sink rate, 1.83 m/s (6 ft/s,
-// 60 % of the structural limit; docs/pilot-landing.md).
+// The zone's tolerances: the touchdown distances of docs/specification.md §15 with a normal landing's sink rate, 1.83
+// m/s (6 ft/s, 60 % of the structural limit; docs/pilot-landing.md).
 TouchdownTolerances flare_zone_tolerances();
 
 // The pilot's nominal landing, the flare trials' setup: vehicle v (its pilot, configuration, nominal wind) alone,

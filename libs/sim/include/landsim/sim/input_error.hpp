@@ -1,5 +1,5 @@
 #pragma once
-// Bad input names the file, the line and the field (DESIGN "Behaviour under trouble").
+// Bad input names the file, the line and the field (docs/architecture.md "Behaviour under trouble").
 #include <stdexcept>
 #include <string>
 

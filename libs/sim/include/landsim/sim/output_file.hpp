@@ -1,7 +1,7 @@
 #pragma once
-// A file of the run folder (DESIGN "Runs"; issue 12, nothing lost in silence): written through a buffer of our
-// own, every write, flush and close checked. A failed one (a full disk, an I/O error) throws WriteError naming the
-// file and the system's reason, so the run stops instead of finishing with a cut file.
+// A file of the run folder (docs/architecture.md "Runs"; issue 12, nothing lost in silence): written through a buffer
+// of our own, every write, flush and close checked. A failed one (a full disk, an I/O error) throws WriteError naming
+// the file and the system's reason, so the run stops instead of finishing with a cut file.
 #include <cstdio>
 #include <memory>
 #include <stdexcept>

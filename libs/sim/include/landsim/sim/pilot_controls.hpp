@@ -1,10 +1,10 @@
 #pragma once
-// The pilot's part of frame k (DESIGN data flow step 3, SPEC §9, §13): what the modelled pilot does from his
-// ControlInputs, at every step; the first step he is engaged he takes the controls over from those flown
-// (LandingPilot::take_over). Built at step 0: his trims are made in the nominal air of his landing. With
-// `capture: regulator` (issue 17) a takeover above his regulator floor flies the §11 regulator's plan, which
-// `regulator` solves from the state of the takeover (pilot_regulator.hpp), over its horizon, and then his models,
-// the throttle lever taken where the plan left it.
+// The pilot's part of frame k (docs/architecture.md "Processes and data flow" step 3, docs/specification.md §9, §13):
+// what the modelled pilot does from his ControlInputs, at every step; the first step he is engaged he takes the
+// controls over from those flown (LandingPilot::take_over). Built at step 0: his trims are made in the nominal air of
+// his landing. With `capture: regulator` (issue 17) a takeover above his regulator floor flies the §11 regulator's
+// plan, which `regulator` solves from the state of the takeover (pilot_regulator.hpp), over its horizon, and then his
+// models, the throttle lever taken where the plan left it.
 #include <optional>
 
 #include "landsim/pilot/landing_pilot.hpp"

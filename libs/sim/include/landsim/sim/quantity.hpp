@@ -1,5 +1,6 @@
 #pragma once
-// Quantities at the edges (SPEC §0): "85.07 m/s", "5.7 deg", "564032 lb" are converted to SI once, here.
+// Quantities at the edges (docs/specification.md §0): "85.07 m/s", "5.7 deg", "564032 lb" are converted to SI once,
+// here.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,7 +27,7 @@ struct NumberAndUnit {
   std::string unit;
 };
 std::optional<NumberAndUnit> split_quantity(std::string_view text);
-// Whether `unit` is one of SPEC §0's, of any dimension.
+// Whether `unit` is one of docs/specification.md §0's, of any dimension.
 bool known_unit(std::string_view unit);
 
 }  // namespace landsim::sim

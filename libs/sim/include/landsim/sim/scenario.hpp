@@ -28,8 +28,8 @@ struct ControlScript {
   Controls at(double t) const;
 };
 
-// SPEC §14: level flight onto the moving ship's final-approach line by the minimum-time bank program; with an
-// `autoland` too, the landing on the deck from the line (docs/ship-landing.md).
+// docs/specification.md §14: level flight onto the moving ship's final-approach line by the minimum-time bank program;
+// with an `autoland` too, the landing on the deck from the line (docs/ship-landing.md).
 struct ShipApproach {
   double altitude = 300;   // m
   double airspeed = 80;    // m/s
@@ -46,19 +46,19 @@ struct Vehicle {
   Controls initial_controls = Controls::Zero();
   ControlScript script;                       // open-loop increments (with or without holds)
   std::optional<control::HoldTargets> autopilot;  // the holds flown, if any
-  std::optional<control::AutolandSettings> autoland;  // or the automatic landing (SPEC §5–§7)
-  std::optional<ShipApproach> ship_approach;           // or onto the moving ship's line (SPEC §14)
-  bool anthropocentric = false;  // the autoland flies the pilot's desired trajectory (SPEC §13, desired_trajectory)
+  std::optional<control::AutolandSettings> autoland;  // or the automatic landing (docs/specification.md §5–§7)
+  std::optional<ShipApproach> ship_approach;           // or onto the moving ship's line (docs/specification.md §14)
+  bool anthropocentric = false;  // the autoland flies the pilot's desired trajectory (docs/specification.md §13, desired_trajectory)
   bool pilot_flare_path = false;  // … its flare along his own flare's path, not [A]'s exponential (flare_shape)
   // The pilot's glideslope capture when solved before the run (anthropocentric_capture; the takeover study flies one
   // vehicle many times); none: the ControlSource solves it.
   std::optional<control::CapturePath> pilot_capture;
-  std::optional<pilot::PilotSettings> pilot;           // the modelled pilot (SPEC §9, §13): always computing …
+  std::optional<pilot::PilotSettings> pilot;           // the modelled pilot (docs/specification.md §9, §13): always computing …
   std::optional<Takeover> takeover;                    // … and flying from the takeover on
 
   // Onto the ship's line, then the autoland in the deck's axes (ship/deck_axes.hpp).
   bool lands_on_deck() const { return ship_approach && autoland; }
-  // The pilot flies the landing (his flare, SPEC §10): he takes over or there is no autoland.
+  // The pilot flies the landing (his flare, docs/specification.md §10): he takes over or there is no autoland.
   bool pilot_lands() const { return pilot && (takeover || !autoland); }
   // The approach speed of whoever flies the landing (m/s): the pilot's if he takes over or there is no autoland,
   // else the autoland's, else the trim's airspeed; NaN for a given initial state without either.
@@ -84,7 +84,7 @@ struct Scenario {
   double end_time = 0;          // s
   bool stop_at_touchdown = true;
   int output_every = 1;         // frames per recorded row
-  TouchdownTolerances tolerances;  // SPEC §15
+  TouchdownTolerances tolerances;  // docs/specification.md §15
   // The landing's ILS (key `ils:`, docs/scenario-file.md "ILS"): every autoland's and pilot's, and the approach
   // monitor's (which measures from its true path). The aircraft above is the loaded one (key `loading:`).
   nav::IlsGeometry ils;

@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §13: the moment the pilot takes over from the automatic controls — at a time, below a main-gear height, or
-// when the autoland enters a mode, whichever comes first (scenario key `takeover:`, docs/scenario-file.md). A
-// vehicle with a pilot and no automatic controls is flown by him from the start.
+// docs/specification.md §13: the moment the pilot takes over from the automatic controls — at a time, below a main-gear
+// height, or when the autoland enters a mode, whichever comes first (scenario key `takeover:`, docs/scenario-file.md).
+// A vehicle with a pilot and no automatic controls is flown by him from the start.
 #include <optional>
 
 #include "landsim/control/autoland.hpp"

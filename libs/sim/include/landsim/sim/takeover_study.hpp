@@ -1,8 +1,9 @@
 #pragma once
-// SPEC §13: the takeover study — for every autoland variant of a scenario (each vehicle with a pilot), the pilot takes
-// over at points all along the approach; the transient is the largest elevator and height difference from that
-// variant's own automatic landing (the same vehicle flown without a takeover) over the following seconds, and the
-// touchdown is judged (SPEC §15). docs/pilot-landing.md has the study of deploy/scenarios/takeover_study.yaml.
+// docs/specification.md §13: the takeover study — for every autoland variant of a scenario (each vehicle with a pilot),
+// the pilot takes over at points all along the approach; the transient is the largest elevator and height difference
+// from that variant's own automatic landing (the same vehicle flown without a takeover) over the following seconds, and
+// the touchdown is judged (docs/specification.md §15). docs/pilot-landing.md has the study of
+// deploy/scenarios/takeover_study.yaml.
 #include <string>
 #include <vector>
 

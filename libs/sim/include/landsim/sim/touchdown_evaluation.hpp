@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §15: the touchdown state against configurable tolerances (scenario key `tolerances:`, docs/touchdown.md for
-// the sources of the defaults), and the approach monitored on the way down: the deviations from the desired path,
-// the peak load factor, the bank-limit exceedances of SPEC §7.
+// docs/specification.md §15: the touchdown state against configurable tolerances (scenario key `tolerances:`,
+// docs/touchdown.md for the sources of the defaults), and the approach monitored on the way down: the deviations from
+// the desired path, the peak load factor, the bank-limit exceedances of docs/specification.md §7.
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,7 +37,7 @@ TouchdownReport evaluate_touchdown(const Sample& touchdown, const TouchdownToler
 std::vector<std::string> touchdown_causes(const TouchdownReport& report, double approach_speed,
                                           bool pilots_flare_in_turbulence = false);
 
-// Over the approach (SPEC §15): fed every recorded sample of one vehicle, in the axes of its landing
+// Over the approach (docs/specification.md §15): fed every recorded sample of one vehicle, in the axes of its landing
 // (deck_landing.hpp's in_landing_axes). Every figure is of the final approach and landing: from the glideslope's
 // capture (the first frame within a tenth of its linear zone, or across it) to the end — its overshoot included,
 // the vectoring, the localizer capture or the ship approach before it not.

@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §15: the touchdown tolerances, configurable per scenario (`tolerances:`); the defaults and their sources are
-// in docs/touchdown.md.
+// docs/specification.md §15: the touchdown tolerances, configurable per scenario (`tolerances:`); the defaults and
+// their sources are in docs/touchdown.md.
 #include "landsim/core/units.hpp"
 
 namespace landsim::sim {
@@ -13,7 +13,7 @@ struct TouchdownTolerances {
   double max_sink = 3.05;                      // m/s: the structural limit descent velocity, 10 ft/s (14 CFR 25.473)
   double min_pitch = 0.0;                      // rad: main gear first
   double max_pitch = 11.0 * units::kDeg;       // rad: below the 747's tail-strike attitude (docs/touchdown.md)
-  double max_bank = 6.2 * units::kDeg;         // rad: SPEC §7's F(H) at 15 m
+  double max_bank = 6.2 * units::kDeg;         // rad: docs/specification.md §7's F(H) at 15 m
   double max_heading_error = 5.0 * units::kDeg;  // rad: the crab left at touchdown
 };
 

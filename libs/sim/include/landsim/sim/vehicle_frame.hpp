@@ -1,7 +1,7 @@
 #pragma once
-// The plant's part of frame k (DESIGN data flow steps 1 and 4), in the one order the in-process runner and
-// landsim-plant share: the state checked (validity, the end time), integrated over the frame with the engaged
-// controls and the air data of step k, the touchdown found inside the frame (SPEC §1).
+// The plant's part of frame k (docs/architecture.md "Processes and data flow" steps 1 and 4), in the one order the
+// in-process runner and landsim-plant share: the state checked (validity, the end time), integrated over the frame with
+// the engaged controls and the air data of step k, the touchdown found inside the frame (docs/specification.md §1).
 #include <optional>
 #include <string>
 

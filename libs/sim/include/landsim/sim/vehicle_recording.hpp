@@ -1,8 +1,8 @@
 #pragma once
-// One vehicle's recorded frames (DESIGN "Runs"), what the in-process runner and landsim-recorder both do with a
-// joined frame: every output_every-th one to the sink, and the vehicle's last one whatever its step; SPEC §15 over the
-// approach of the frames recorded, in the landing's axes (the deck's from the ship's state at the frame's inputs,
-// carried on to a touchdown inside the frame); and the vehicle's result at its end.
+// One vehicle's recorded frames (docs/architecture.md "Runs"), what the in-process runner and landsim-recorder both do
+// with a joined frame: every output_every-th one to the sink, and the vehicle's last one whatever its step;
+// docs/specification.md §15 over the approach of the frames recorded, in the landing's axes (the deck's from the ship's
+// state at the frame's inputs, carried on to a touchdown inside the frame); and the vehicle's result at its end.
 #include <optional>
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
-// What every step function of one vehicle evaluates, shared by the in-process runner and the services (DESIGN
-// "Time: lockstep"): the airframe at a state in the air data of its step, the derived outputs recorded with a
-// state, the validity check, and the trim along the glideslope.
+// What every step function of one vehicle evaluates, shared by the in-process runner and the services
+// (docs/architecture.md "Time: lockstep"): the airframe at a state in the air data of its step, the derived outputs
+// recorded with a state, the validity check, and the trim along the glideslope.
 #include <optional>
 #include <string>
 
@@ -16,14 +16,16 @@ namespace landsim::sim {
 airframe::Evaluation<double> evaluation(const Scenario& s, const Vehicle& v, const State& x, const Controls& u,
                                         const atmosphere::AirData& air);
 
-// The controls trimmed on the 3° glideslope at the pilot's approach speed and a height (δB_trim(θ = −3°) of SPEC §9).
+// The controls trimmed on the 3° glideslope at the pilot's approach speed and a height (δB_trim(θ = −3°) of
+// docs/specification.md §9).
 airframe::TrimResult glideslope_trim(const Scenario& s, const Vehicle& v, double airspeed, double height);
 
-// The derived quantities published with a state (DESIGN data flow step 1) and recorded.
+// The derived quantities published with a state (docs/architecture.md "Processes and data flow" step 1) and recorded.
 struct Derived {
   double alpha = 0, beta = 0, airspeed = 0, normal_load_factor = 0, gear_height = 0, climb_rate = 0;
-  // The deviations in DDM from the landing's ILS as received at the centre of mass (nav::ils_deviation, SPEC §3;
-  // issue 16: the report's), positive right and above; NaN on a deck landing (its ILS moves with the deck).
+  // The deviations in DDM from the landing's ILS as received at the centre of mass (nav::ils_deviation,
+  // docs/specification.md §3; issue 16: the report's), positive right and above; NaN on a deck landing (its ILS moves
+  // with the deck).
   double localizer_ddm = 0, glideslope_ddm = 0;
 };
 Derived derive(const Scenario& s, const Vehicle& v, const State& x, const Controls& u, const atmosphere::AirData& air);

@@ -1,6 +1,6 @@
 #pragma once
-// SPEC §8, [H] §3–§6: the Hurwitz matrix and its minors, the simple necessary conditions (4.4)/(4.5), the
-// multidimensional algebraic stability margins μk (5.2), and the sufficient condition Σ μk < 1 (6.2).
+// docs/specification.md §8, [H] §3–§6: the Hurwitz matrix and its minors, the simple necessary conditions (4.4)/(4.5),
+// the multidimensional algebraic stability margins μk (5.2), and the sufficient condition Σ μk < 1 (6.2).
 #include <Eigen/Core>
 #include <vector>
 

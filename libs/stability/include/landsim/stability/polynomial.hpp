@@ -1,7 +1,7 @@
 #pragma once
 // Real polynomials P(s) = a0 + a1 s + … + an s^n, coefficients in ascending powers as the seeds write them
-// ([H] (3.1), [L] (59)). The arithmetic the loop designs of SPEC §5–§6 need: sums, products, division with
-// remainder (the "division without remainder" of [L] (6)–(7) and [R] (15)–(16)), evaluation and roots.
+// ([H] (3.1), [L] (59)). The arithmetic the loop designs of docs/specification.md §5–§6 need: sums, products, division
+// with remainder (the "division without remainder" of [L] (6)–(7) and [R] (15)–(16)), evaluation and roots.
 #include <complex>
 #include <initializer_list>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
-// SPEC §8: the response of a proper W(p) to a unit step (or to initial conditions through a numerator), computed
-// exactly on a time grid (controllable canonical form, the step held over each interval: matrix exponential,
-// Eigen MatrixFunctions), and its metrics.
+// docs/specification.md §8: the response of a proper W(p) to a unit step (or to initial conditions through a
+// numerator), computed exactly on a time grid (controllable canonical form, the step held over each interval: matrix
+// exponential, Eigen MatrixFunctions), and its metrics.
 #include <vector>
 
 #include "landsim/stability/transfer_function.hpp"

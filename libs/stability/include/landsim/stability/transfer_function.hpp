@@ -1,5 +1,6 @@
 #pragma once
-// A rational transfer function W(p) = num(p) / den(p), the form every loop of SPEC §5–§7 is designed in.
+// A rational transfer function W(p) = num(p) / den(p), the form every loop of docs/specification.md §5–§7 is designed
+// in.
 #include "landsim/stability/polynomial.hpp"
 
 namespace landsim::stability {
