@@ -27,6 +27,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
+find_package(tinyxml2 REQUIRED)  # libs/dds reads the profile's limits before a run (issue 37)
 find_package(nlohmann_json 3 REQUIRED)  # summary.json, manifest.json (issue 16)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

@@ -40,7 +40,7 @@ def main():
     frame.legend()
     processes = [per_process(r["cpu_us_per_vehicle_frame"]) for r in rows]
     for name in processes[-1]:
-        cpu.semilogx(n, [p.get(name, float("nan")) for p in processes], "o-", label=name)
+        cpu.loglog(n, [p.get(name, float("nan")) for p in processes], "o-", label=name)
     cpu.set_xlabel("vehicles in the world")
     cpu.set_ylabel("CPU per vehicle-frame, µs")
     cpu.set_title("distributed: each process's CPU per vehicle and frame")

@@ -7,7 +7,7 @@ find_package(Boost 1.74 REQUIRED)  # the campaign's inverse distribution functio
 target_link_libraries(landsim_scenario PUBLIC landsim_airframe landsim_atmosphere landsim_control landsim_pilot landsim_ship
                                        PRIVATE yaml-cpp Boost::headers)
 # … the simulation: the control sources, the arbitration, the frame, the runner, recording, touchdown evaluation …
-add_library(landsim_simulation src/runner.cpp src/csv_writer.cpp src/background_csv_writer.cpp src/output_file.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
+add_library(landsim_simulation src/runner.cpp src/vehicle_result.cpp src/csv_writer.cpp src/background_csv_writer.cpp src/output_file.cpp src/vehicle_step.cpp src/touchdown_evaluation.cpp
                                src/deck_landing.cpp src/control_inputs.cpp src/automatic_controls.cpp
                                src/pilot_controls.cpp src/arbiter.cpp src/vehicle_frame.cpp src/vehicle_recording.cpp
                                src/checkpoint_file.cpp src/plant_checkpoint.cpp src/recorder_checkpoint.cpp

@@ -13,7 +13,7 @@ target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT
 
 # The distributed runtime (runtime_module.hpp): a module `landsim` loads on its first distributed command, so that its
 # in-process commands never load Fast DDS (issue 14). -Bsymbolic: the module's calls stay inside it.
-add_library(landsim_runtime MODULE distributed.cpp capacity_check.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
+add_library(landsim_runtime MODULE distributed.cpp run_plan.cpp lockstep_master.cpp lockstep_phases.cpp capacity_check.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
                                    optimize_command.cpp security_command.cpp host_command.cpp deployment.cpp service_logs.cpp
                                    echo_command.cpp topic_json.cpp topics_command.cpp replay_command.cpp
                                    runtime_entry.cpp)
@@ -23,7 +23,7 @@ target_link_options(landsim_runtime PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 set_target_properties(landsim_runtime PROPERTIES PREFIX "" OUTPUT_NAME landsim-runtime
                                                  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_report.cpp flare_zone_report.cpp
+add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_report.cpp trim_report.cpp flare_zone_report.cpp
                        takeover_report.cpp
                        campaign_command.cpp campaign_pool.cpp campaign_run.cpp campaign_progress.cpp
                        campaign_folder.cpp campaign_limits.cpp campaign_collect.cpp campaign_summary.cpp)

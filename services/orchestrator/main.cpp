@@ -8,15 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 
-#include "landsim/airframe/modes.hpp"
-#include "landsim/airframe/trim.hpp"
-#include "landsim/core/units.hpp"
-#include "landsim/sim/aircraft_file.hpp"
 #include "landsim/sim/background_csv_writer.hpp"
 #include "landsim/sim/desired_trajectory.hpp"
 #include "landsim/sim/input_error.hpp"
@@ -27,6 +22,7 @@
 #include "design_report.hpp"
 #include "flare_zone_report.hpp"
 #include "takeover_report.hpp"
+#include "trim_report.hpp"
 #include "run_folder.hpp"
 #include "run_registry.hpp"
 #include "runtime_module.hpp"
@@ -72,38 +68,6 @@ int run_in_process(const sim::Scenario& s, const std::string& out, const std::ve
   orchestrator::write_summary(out, s, r, wall, {orchestrator::process_usage("landsim", self)});
   std::cout << "run " << file << " -> " << out << " (in-process)\n" << orchestrator::summary_table(s, r);
   return r.diverged() ? 3 : 0;
-}
-
-int trim_report(const std::string& aircraft_file, const std::string& config, double airspeed, double path_deg,
-                double height, const std::string& modes_csv) {
-  const auto ac = sim::load_aircraft(aircraft_file);
-  const auto& cfg = ac.configuration(config);
-  airframe::TrimRequest req;
-  req.airspeed = airspeed;
-  req.flight_path = path_deg * units::kDeg;
-  req.height = height;
-  const auto t = airframe::trim(ac, cfg, req);
-  const double deg = units::kDeg;
-  std::cout << ac.name << " (" << config << ") at " << airspeed << " m/s, flight path " << path_deg << " deg, h "
-            << height << " m\n"
-            << "  alpha " << t.alpha / deg << " deg, CL " << t.lift_coefficient << ", CD " << t.drag_coefficient
-            << ", pitch " << t.x[kTheta] / deg << " deg\n"
-            << "  throttle " << t.u[kThrottle] << ", elevator " << t.u[kElevator] / deg << " deg\n";
-  const auto m = airframe::modes(airframe::jacobians(t.x, t.u, req.environment, ac, cfg));
-  for (const auto* mode : {&m.short_period, &m.phugoid, &m.dutch_roll}) {
-    std::cout << "  " << mode->name << ": omega_n " << mode->natural_frequency() << " rad/s, zeta "
-              << mode->damping_ratio() << "\n";
-  }
-  for (const auto* mode : {&m.roll, &m.spiral})
-    std::cout << "  " << mode->name << ": eigenvalue " << mode->eigenvalue.real() << " 1/s\n";
-  if (!modes_csv.empty()) {
-    std::ofstream csv(modes_csv);
-    csv.precision(17);
-    csv << "block,real,imag\n";
-    for (const auto& e : m.longitudinal) csv << "longitudinal," << e.real() << "," << e.imag() << "\n";
-    for (const auto& e : m.lateral) csv << "lateral," << e.real() << "," << e.imag() << "\n";
-  }
-  return 0;
 }
 
 }  // namespace
@@ -294,7 +258,7 @@ int main(int argc, char** argv) {
     if (*bag_cmd) return orchestrator::run_python({"-m", "landsim", "bag", bag_run, bag_out}) == 0 ? 0 : 1;
     if (*topics_cmd) return orchestrator::runtime().topics(topics_options);
     if (*replay_cmd) return orchestrator::runtime().replay(replay_options);
-    if (*trim_cmd) return trim_report(aircraft, config, airspeed, path, height, modes_csv);
+    if (*trim_cmd) return orchestrator::trim_report(aircraft, config, airspeed, path, height, modes_csv);
     if (*takeover_cmd) return orchestrator::takeover_report(file, takeover_csv, window);
     if (*zone_cmd) return orchestrator::flare_zone_report(file, chart_csv, chart_points, zone_vehicle);
     if (*design_cmd) return orchestrator::design_report(aircraft, config, airspeed, height, responses_csv);

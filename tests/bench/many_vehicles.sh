@@ -18,24 +18,26 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# The wall time of `landsim run FILE --out DIR ARGS…`: its line "… (…, 1.23 s wall, …" (from the first grant when
-# distributed, the flight when in process).
-wall_of() {
+# `landsim run FILE --out DIR ARGS…`, quiet; its wall time is summary.json's (from the first grant when distributed,
+# the flight when in process).
+fly() {
   local file=$1 out=$2
   shift 2
-  "$bin/landsim" run "$file" --out "$out" --quiet "$@" | sed -nE 's/.* ([0-9.]+) s wall.*/\1/p'
+  "$bin/landsim" run "$file" --out "$out" --quiet "$@" > "$out.txt" 2>&1 || { cat "$out.txt"; exit 1; }
 }
 
 frames=$(awk -v s="$seconds" 'BEGIN { print s * 100 }')
 echo "vehicles,distributed_wall_s,in_process_wall_s,distributed_rtf,in_process_rtf,distributed_frame_us,in_process_frame_us,ratio,cpu_us_per_vehicle_frame,wakeups_per_frame" > "$work/table.csv"
 for n in $counts; do
   /usr/bin/python3 "$src/tests/integration/many_vehicles.py" "$src" "$n" "$seconds" "$work/world_$n.yaml"
-  dist=$(wall_of "$work/world_$n.yaml" "$work/distributed_$n")
-  inproc=$(wall_of "$work/world_$n.yaml" "$work/in_process_$n" --in-process)
-  /usr/bin/python3 - "$work/distributed_$n/summary.json" "$n" "$frames" "$dist" "$inproc" "$seconds" >> "$work/table.csv" <<'PY'
+  fly "$work/world_$n.yaml" "$work/distributed_$n"
+  fly "$work/world_$n.yaml" "$work/in_process_$n" --in-process
+  /usr/bin/python3 - "$work/distributed_$n/summary.json" "$work/in_process_$n/summary.json" "$n" "$frames" "$seconds" >> "$work/table.csv" <<'PY'
 import json, sys
-summary, n, frames, dist, inproc, seconds = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]), float(sys.argv[6])
-processes = json.load(open(summary))["processes"]
+summary, in_process, n, frames, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+distributed = json.load(open(summary))
+processes = distributed["processes"]
+dist, inproc = distributed["wall_time_s"], json.load(open(in_process))["wall_time_s"]
 cpu = ";".join(f"{name} {p['cpu_s'] / (frames * n) * 1e6:.1f}" for name, p in processes.items())
 wake = ";".join(f"{name} {p['voluntary_switches'] / frames:.1f}" for name, p in processes.items())
 print(f"{n},{dist:.3f},{inproc:.3f},{seconds / dist:.1f},{seconds / inproc:.1f},{dist / frames * 1e6:.0f},"

@@ -31,6 +31,7 @@ void expect_every_history_as_in_process(int n, double seconds) {
   const std::string file = world_of(dir, n, seconds);
   std::string out;
   ASSERT_EQ(run({bin("landsim"), "run", file, "--out", dir + "/distributed", "--quiet"}, &out, dir), 0) << out;
+  EXPECT_EQ(out.find("XMLPARSER"), std::string::npos) << "the profile's check before the run left Fast DDS an error:\n" << out;
   ASSERT_EQ(run({bin("landsim"), "run", "--in-process", file, "--out", dir + "/in-process"}, &out, dir), 0) << out;
   const auto frames = static_cast<std::size_t>(seconds * 100);
   for (int v = 1; v <= n; ++v) {

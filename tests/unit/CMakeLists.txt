@@ -73,6 +73,10 @@ landsim_library_test(test_trajopt_checks landsim_trajopt_checks services/test_re
 add_executable(test_messages services/test_messages.cpp)
 target_link_libraries(test_messages PRIVATE landsim_service_common GTest::gtest_main)
 gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
+# services/common/summary_message.hpp: a vehicle's result to the Summary topic and back.
+add_executable(test_summary_message services/test_summary_message.cpp)
+target_link_libraries(test_summary_message PRIVATE landsim_service_common landsim_simulation GTest::gtest_main)
+gtest_discover_tests(test_summary_message DISCOVERY_TIMEOUT 60)
 # deploy/report/campaign_report.py (campaign design "Report"): a synthetic campaign.db of the design's schema gives
 # report.html and its PNGs; a bad folder is refused. Debian's Python, with python3-matplotlib (deploy/install-deps).
 add_test(NAME CampaignReport COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_campaign_report.py)

@@ -4,6 +4,7 @@
 #include <fastrtps/attributes/SubscriberAttributes.h>
 #include <fastrtps/xmlparser/XMLParser.h>
 #include <fastrtps/xmlparser/XMLTree.h>
+#include <tinyxml2.h>
 
 #include <algorithm>
 #include <fstream>
@@ -105,9 +106,24 @@ std::vector<std::string> capacity_shortfalls(const std::string& file, const RunS
   if (!in) throw std::runtime_error("cannot read the DDS profile '" + file + "'");
   std::stringstream text;
   text << in.rdbuf();
-  // Parsed on its own (not into Fast DDS's profile manager): the run's processes load the file themselves.
+  // Only the writer and reader profiles, parsed by Fast DDS's own parser but not into its profile manager: parsing
+  // the transports would register them, and the participant that loads the file after would refuse them as
+  // duplicates (and the participant profiles need the transports).
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw std::runtime_error("cannot load the DDS profile '" + file + "': " + doc.ErrorStr());
+  tinyxml2::XMLElement* top = doc.RootElement();
+  tinyxml2::XMLElement* profiles = top && std::string(top->Name()) == "dds" ? top->FirstChildElement("profiles") : top;
+  if (!profiles || std::string(profiles->Name()) != "profiles")
+    throw std::runtime_error("cannot load the DDS profile '" + file + "': no <profiles>");
+  for (tinyxml2::XMLElement* e = profiles->FirstChildElement(); e;) {
+    tinyxml2::XMLElement* next = e->NextSiblingElement();
+    const std::string name = e->Name();
+    if (name != "data_writer" && name != "data_reader" && name != "publisher" && name != "subscriber") profiles->DeleteChild(e);
+    e = next;
+  }
   xml::up_base_node_t root;
-  if (xml::XMLParser::loadXML(file, root) != xml::XMLP_ret::XML_OK || !root)
+  if (xml::XMLParser::loadXML(doc, root) != xml::XMLP_ret::XML_OK || !root)
     throw std::runtime_error("cannot load the DDS profile '" + file + "'");
   const auto writers = profiles_of<eprosima::fastrtps::PublisherAttributes>(*root, xml::NodeType::PUBLISHER, xml::NodeType::DATA_WRITER);
   const auto readers = profiles_of<eprosima::fastrtps::SubscriberAttributes>(*root, xml::NodeType::SUBSCRIBER, xml::NodeType::DATA_READER);

@@ -17,6 +17,7 @@
 #include "landsim/core/units.hpp"
 #include "landsim/ship/deck_axes.hpp"
 #include "landsim/sim/deck_landing.hpp"
+#include "landsim/sim/runner.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 
 using namespace landsim;

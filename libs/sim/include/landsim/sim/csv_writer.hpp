@@ -9,7 +9,7 @@
 #include <string>
 
 #include "landsim/sim/output_file.hpp"
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 
 namespace landsim::sim {
 

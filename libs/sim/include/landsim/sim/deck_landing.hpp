@@ -6,7 +6,7 @@
 #include "landsim/airframe/dynamics.hpp"
 #include "landsim/control/autoland.hpp"
 #include "landsim/ship/ship.hpp"
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 
 namespace landsim::sim {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "landsim/sim/arbiter.hpp"
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 
 namespace landsim::sim {
 

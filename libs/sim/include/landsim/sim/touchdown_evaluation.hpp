@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "landsim/nav/ils.hpp"
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 #include "landsim/sim/touchdown_tolerances.hpp"
 
 namespace landsim::sim {

@@ -7,7 +7,7 @@
 
 #include "landsim/airframe/plant.hpp"
 #include "landsim/ship/ship.hpp"
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 
 namespace landsim::sim {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "landsim/sim/runner.hpp"
+#include "landsim/sim/vehicle_result.hpp"
 #include "landsim/sim/touchdown_evaluation.hpp"
 
 namespace landsim::sim {
