@@ -11,13 +11,20 @@ target_include_directories(landsim_run_folder PRIVATE ${CMAKE_BINARY_DIR}/genera
 target_link_libraries(landsim_run_folder PUBLIC landsim_simulation PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(landsim_run_folder PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")
 
+# A distributed run's plan (run_plan.hpp) and what it is made of — the launches, their placement over hosts, the
+# processes — apart from the runtime that executes it, so that its unit test needs no participant
+# (tests/unit/services/test_run_plan.cpp).
+add_library(landsim_run_plan STATIC run_plan.cpp launch.cpp deployment.cpp processes.cpp)
+target_include_directories(landsim_run_plan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(landsim_run_plan PUBLIC landsim_service_common landsim_simulation PRIVATE spdlog::spdlog)
+
 # The distributed runtime (runtime_module.hpp): a module `landsim` loads on its first distributed command, so that its
 # in-process commands never load Fast DDS (issue 14). -Bsymbolic: the module's calls stay inside it.
-add_library(landsim_runtime MODULE distributed.cpp run_plan.cpp lockstep_master.cpp lockstep_phases.cpp capacity_check.cpp checkpoint.cpp launch.cpp processes.cpp resume_command.cpp
-                                   optimize_command.cpp security_command.cpp host_command.cpp deployment.cpp service_logs.cpp
+add_library(landsim_runtime MODULE distributed.cpp lockstep_master.cpp lockstep_phases.cpp capacity_check.cpp checkpoint.cpp resume_command.cpp
+                                   optimize_command.cpp security_command.cpp host_command.cpp service_logs.cpp
                                    echo_command.cpp topic_json.cpp topics_command.cpp replay_command.cpp
                                    runtime_entry.cpp)
-target_link_libraries(landsim_runtime PRIVATE landsim_run_folder landsim_service_common landsim_sim nlohmann_json::nlohmann_json
+target_link_libraries(landsim_runtime PRIVATE landsim_run_plan landsim_run_folder landsim_service_common landsim_sim nlohmann_json::nlohmann_json
                                               landsim_trajopt_client CLI11::CLI11 yaml-cpp)
 target_link_options(landsim_runtime PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 set_target_properties(landsim_runtime PROPERTIES PREFIX "" OUTPUT_NAME landsim-runtime

@@ -92,6 +92,11 @@ target_include_directories(test_run_folder_json PRIVATE ${PROJECT_SOURCE_DIR}/se
 target_link_libraries(test_run_folder_json PRIVATE landsim_run_folder nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_run_folder_json PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_run_folder_json DISCOVERY_TIMEOUT 60)
+# services/orchestrator/run_plan.hpp: a distributed run's plan as data, without a participant or a process.
+add_executable(test_run_plan services/test_run_plan.cpp)
+target_link_libraries(test_run_plan PRIVATE landsim_run_plan GTest::gtest_main)
+target_compile_definitions(test_run_plan PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_run_plan DISCOVERY_TIMEOUT 60)
 # services/orchestrator/campaign_slurm.hpp: the sbatch scripts of `landsim campaign --slurm`, submitted to a fake sbatch.
 add_executable(test_campaign_slurm_scripts services/test_campaign_slurm.cpp
                                            ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign_slurm.cpp)
