@@ -37,7 +37,6 @@ add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_r
 target_link_libraries(landsim PRIVATE landsim_run_folder landsim_sim landsim_campaign CLI11::CLI11 yaml-cpp
                                       spdlog::spdlog ${CMAKE_DL_LIBS})
 target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}"
-                                   LANDSIM_REPORT_SCRIPT="${CMAKE_SOURCE_DIR}/deploy/report/campaign_report.py"
                                    LANDSIM_PYTHON_DIR="${CMAKE_SOURCE_DIR}/libs/python")
 add_dependencies(landsim landsim_runtime landsim_commit)  # building `landsim` builds what it loads; --version
 target_include_directories(landsim PRIVATE ${CMAKE_BINARY_DIR}/generated)

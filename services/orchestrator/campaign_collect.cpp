@@ -9,6 +9,7 @@
 #include "campaign_run.hpp"
 #include "campaign_summary.hpp"
 #include "python_command.hpp"
+#include "usage_error.hpp"
 #include "landsim/sim/table.hpp"
 
 namespace landsim::orchestrator {
@@ -43,12 +44,16 @@ void replace(const fs::path& file, Write write) {
   fs::rename(partial, file);
 }
 
-int run_report(const std::string& dir) { return run_python({LANDSIM_REPORT_SCRIPT, dir}); }
+// The report of the Python package (libs/python/landsim/campaign_report.py), on the tables just written.
+int run_report(const std::string& dir) { return run_python({"-m", "landsim.campaign_report", dir}); }
 
 }  // namespace
 
 int collect_campaign(const std::string& dir, const std::optional<std::vector<long>>& only, bool report) {
   const CampaignSetup setup = read_campaign_setup(dir);
+  if (setup.columns.columns.empty())  // a folder of a landsim before the schema: its next start writes it
+    throw UsageError(dir + "/setup.db: no table 'columns' (a campaign started by an older landsim): start the campaign "
+                     "again with the same command, which writes it and flies only the runs not done");
   std::vector<long> expected;
   if (only) expected = *only;
   else
@@ -74,7 +79,7 @@ int collect_campaign(const std::string& dir, const std::optional<std::vector<lon
   }
   const sim::Table summary = summary_table(runs, setup.limits, setup.variants);
   const fs::path d(dir);
-  replace(d / "campaign.db", [&](const std::string& f) { sim::write_sqlite(f, {runs, summary, setup.limits, setup.campaign}); });
+  replace(d / "campaign.db", [&](const std::string& f) { sim::write_sqlite(f, {runs, summary, setup.limits, setup.campaign, setup.columns}); });
   replace(d / "campaign.csv", [&](const std::string& f) { sim::write_csv(f, runs); });
   replace(d / "summary.csv", [&](const std::string& f) { sim::write_csv(f, summary); });
   print_summary(summary);
@@ -87,7 +92,7 @@ int collect_campaign(const std::string& dir, const std::optional<std::vector<lon
   }
   if (report) {
     if (run_report(dir) != 0) {
-      std::cerr << "\nlandsim campaign: the report (" << LANDSIM_REPORT_SCRIPT << ") failed; the tables are written\n";
+      std::cerr << "\nlandsim campaign: the report (python3 -m landsim.campaign_report) failed; the tables are written\n";
       return 1;
     }
     std::cout << ", " << (d / "report.html").string();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "campaign_limits.hpp"
+#include "campaign_run.hpp"
 #include "landsim/sim/input_error.hpp"
 #include "usage_error.hpp"
 
@@ -59,7 +60,7 @@ sim::Table campaign_table(const sim::Campaign& c, const std::vector<std::string>
 void prepare_campaign_folder(const std::string& dir, const sim::Campaign& c, const std::vector<std::string>& sets,
                              bool force) {
   const fs::path setup = fs::path(dir) / "setup.db";
-  const sim::Table wanted = campaign_table(c, sets), limits = limits_table(c.base.tolerances);
+  const sim::Table wanted = campaign_table(c, sets), limits = limits_table(c.base.tolerances), columns = columns_table(c);
   if (fs::exists(setup)) {
     const CampaignSetup held = read_campaign_setup(dir);
     const bool same = value_of(held.campaign, "campaign_text") == value_of(wanted, "campaign_text") &&
@@ -69,7 +70,7 @@ void prepare_campaign_folder(const std::string& dir, const sim::Campaign& c, con
       throw UsageError("the folder '" + dir + "' holds another campaign (" + value_of(held.campaign, "file") +
                        (value_of(held.campaign, "sets").empty() ? "" : " with other --set") +
                        "); give another --out, or --force to remove its runs first");
-    if (same && held.campaign.rows == wanted.rows && held.limits.rows == limits.rows) {  // already this campaign's, as it is: left alone (the tasks of a
+    if (same && held.campaign.rows == wanted.rows && held.limits.rows == limits.rows && held.columns.rows == columns.rows) {  // already this campaign's, as it is: left alone (the tasks of a
       fs::create_directories(fs::path(dir) / "runs");  // Slurm array start at once: none rewrites it)
       return;
     }
@@ -82,7 +83,7 @@ void prepare_campaign_folder(const std::string& dir, const sim::Campaign& c, con
   fs::create_directories(fs::path(dir) / "runs");
   const std::string partial = setup.string() + "." + std::to_string(getpid()) + ".partial";  // one each: processes race
   fs::remove(partial);
-  sim::write_sqlite(partial, {wanted, limits});
+  sim::write_sqlite(partial, {wanted, limits, columns});
   fs::rename(partial, setup);
 }
 
@@ -93,6 +94,7 @@ CampaignSetup read_campaign_setup(const std::string& dir) {
   for (auto& t : sim::read_sqlite(setup.string())) {
     if (t.name == "campaign") s.campaign = std::move(t);
     if (t.name == "limits") s.limits = std::move(t);
+    if (t.name == "columns") s.columns = std::move(t);
   }
   s.runs = std::stol(value_of(s.campaign, "runs"));
   s.variants = lines_of(value_of(s.campaign, "variants"));

@@ -18,7 +18,7 @@ void prepare_campaign_folder(const std::string& dir, const sim::Campaign& c, con
 struct CampaignSetup {
   long runs = 0;
   std::vector<std::string> variants;
-  sim::Table campaign, limits;  // as stored
+  sim::Table campaign, limits, columns;  // as stored (columns: the runs table's schema, campaign_run.hpp)
 };
 // DIR/setup.db; throws UsageError when DIR holds no campaign.
 CampaignSetup read_campaign_setup(const std::string& dir);

@@ -18,12 +18,29 @@ namespace fs = std::filesystem;
 namespace {
 
 // The columns after the dispersed values: docs/specification.md §15's touchdown figures, the approach figures, the
-// criteria.
-const std::vector<std::string> kFigures{
-    "sink_rate_mps", "past_threshold_m", "lateral_m", "airspeed_mps", "pitch_deg", "bank_deg", "heading_error_deg",
-    "touchdown_time_s", "peak_load_factor", "max_glideslope_deviation_m", "max_lateral_deviation_m",
-    "bank_limit_exceedances", "pass_short", "pass_long", "pass_lateral", "pass_sink", "pass_pitch", "pass_bank",
-    "pass_heading", "pass_all"};
+// criteria — each with the quantity it holds, its unit and its label (campaign.db's `columns` table).
+const std::vector<RunsColumn> kFigures{
+    {"sink_rate_mps", "figure", "touchdown.sink_rate", "m/s", "sink rate at touchdown"},
+    {"past_threshold_m", "figure", "touchdown.past_threshold", "m", "touchdown past the threshold"},
+    {"lateral_m", "figure", "touchdown.lateral", "m", "lateral touchdown Zg (positive right)"},
+    {"airspeed_mps", "figure", "touchdown.airspeed", "m/s", "airspeed at touchdown"},
+    {"pitch_deg", "figure", "touchdown.pitch", "deg", "pitch at touchdown"},
+    {"bank_deg", "figure", "touchdown.bank", "deg", "bank at touchdown"},
+    {"heading_error_deg", "figure", "touchdown.heading_error", "deg", "heading error at touchdown"},
+    {"touchdown_time_s", "figure", "touchdown.time", "s", "time of touchdown"},
+    {"peak_load_factor", "figure", "approach.peak_load_factor", "1", "peak normal load factor on the final approach"},
+    {"max_glideslope_deviation_m", "figure", "approach.max_glideslope_deviation", "m",
+     "largest glideslope deviation (gear 30…300 m)"},
+    {"max_lateral_deviation_m", "figure", "approach.max_lateral_deviation", "m", "largest |Z| (gear below 300 m)"},
+    {"bank_limit_exceedances", "figure", "approach.bank_limit_exceedances", "1", "frames beyond the bank limit"},
+    {"pass_short", "criterion", "criterion.short", "1", "not short of the touchdown zone"},
+    {"pass_long", "criterion", "criterion.long", "1", "not beyond the touchdown zone"},
+    {"pass_lateral", "criterion", "criterion.lateral", "1", "within the lateral limit"},
+    {"pass_sink", "criterion", "criterion.sink", "1", "within the sink-rate limit"},
+    {"pass_pitch", "criterion", "criterion.pitch", "1", "within the pitch limits"},
+    {"pass_bank", "criterion", "criterion.bank", "1", "within the bank limit"},
+    {"pass_heading", "criterion", "criterion.heading", "1", "within the heading limit"},
+    {"pass_all", "criterion", "criterion.all", "1", "within every limit"}};
 
 struct Outcome {
   std::string status, reason;
@@ -78,11 +95,28 @@ std::string run_folder_of(const std::string& dir, long run) {
 
 std::string rows_file_of(const std::string& dir, long run) { return run_folder_of(dir, run) + "/rows.db"; }
 
-std::vector<std::string> runs_columns(const sim::Campaign& c) {
-  std::vector<std::string> columns{"run", "variant", "seed", "status", "reason"};
-  for (const auto& d : c.dispersions) columns.push_back(d.key);
+std::vector<RunsColumn> runs_schema(const sim::Campaign& c) {
+  std::vector<RunsColumn> columns{{"run", "key", "run", "", "run"},
+                                  {"variant", "key", "variant", "", "variant"},
+                                  {"seed", "key", "seed", "", "the run's seed"},
+                                  {"status", "key", "status", "", "status"},
+                                  {"reason", "key", "reason", "", "why it did not land"}};
+  for (const auto& d : c.dispersions) columns.push_back({d.key, "dispersion", d.key, d.distribution.unit, d.key});
   columns.insert(columns.end(), kFigures.begin(), kFigures.end());
   return columns;
+}
+
+std::vector<std::string> runs_columns(const sim::Campaign& c) {
+  std::vector<std::string> names;
+  for (const auto& column : runs_schema(c)) names.push_back(column.name);
+  return names;
+}
+
+sim::Table columns_table(const sim::Campaign& c) {
+  sim::Table t{"columns", {"name", "role", "quantity", "unit", "label"}, {}};
+  for (const auto& column : runs_schema(c))
+    t.rows.push_back({column.name, column.role, column.quantity, column.unit, column.label});
+  return t;
 }
 
 void fly_campaign_run(const sim::Campaign& c, long run, const std::string& dir, bool distributed) {

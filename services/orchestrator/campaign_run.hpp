@@ -13,8 +13,17 @@ namespace landsim::orchestrator {
 std::string run_folder_of(const std::string& dir, long run);  // DIR/runs/0017
 std::string rows_file_of(const std::string& dir, long run);    // DIR/runs/0017/rows.db: present when the run is done
 
-// The `runs` table's columns for this campaign (campaign design "Run folder layout").
+// A column of the `runs` table (docs/campaigns.md "Results"): its name, its role (key, dispersion, figure, criterion),
+// the quantity it holds (what a reader finds it by, whatever it is called: "touchdown.sink_rate"), its unit ("1" for a
+// count or a verdict, "" for a word, a dispersion's as its campaign file gives it) and a label for a plot's axis.
+struct RunsColumn {
+  std::string name, role, quantity, unit, label;
+};
+// The `runs` table's columns for this campaign, in order (campaign design "Run folder layout"), and their names.
+std::vector<RunsColumn> runs_schema(const sim::Campaign& c);
 std::vector<std::string> runs_columns(const sim::Campaign& c);
+// The schema as the `columns` table of setup.db and campaign.db: a row a column of `runs`, in its order.
+sim::Table columns_table(const sim::Campaign& c);
 
 // Flies run `run` and writes its rows (DIR/runs/<iiii>/rows.db, whole or not at all).
 void fly_campaign_run(const sim::Campaign& c, long run, const std::string& dir, bool distributed);

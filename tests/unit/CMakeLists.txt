@@ -77,8 +77,9 @@ gtest_discover_tests(test_messages DISCOVERY_TIMEOUT 60)
 add_executable(test_summary_message services/test_summary_message.cpp)
 target_link_libraries(test_summary_message PRIVATE landsim_service_common landsim_simulation GTest::gtest_main)
 gtest_discover_tests(test_summary_message DISCOVERY_TIMEOUT 60)
-# deploy/report/campaign_report.py (campaign design "Report"): a synthetic campaign.db of the design's schema gives
-# report.html and its PNGs; a bad folder is refused. Debian's Python, with python3-matplotlib (deploy/install-deps).
+# libs/python/landsim/campaign_report.py (docs/campaigns.md "Tables and report"): a synthetic campaign.db of the
+# design's schema gives report.html and its PNGs, a renamed column labelled by the schema; a bad folder is refused.
+# Debian's Python, with python3-matplotlib and pandas (deploy/install-deps).
 add_test(NAME CampaignReport COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_campaign_report.py)
 set_tests_properties(CampaignReport PROPERTIES TIMEOUT 300)
 # libs/python/landsim (issue 16, docs/python.md) with pytest (Debian python3-pytest) on run folders it makes with the

@@ -294,6 +294,9 @@ def test_load_campaign_gives_the_tables_as_sqlite_stores_them(campaign):
             got = c.runs[column].iloc[i]
             assert got == stored or (isinstance(stored, float) and math.isnan(stored) and math.isnan(got)), (column, i)
     assert c.runs.attrs["units"]["sink_rate_mps"] == "m/s" and c.runs.attrs["units"]["pass_all"] == "1"
+    assert list(c.columns["name"]) == columns  # the schema, a row a column in the table's order
+    assert c.column("touchdown.sink_rate")["name"] == "sink_rate_mps" and c.column("criterion.all")["role"] == "criterion"
+    assert c.of_role("dispersion") == columns[5:columns.index("sink_rate_mps")]
     assert c.info["runs"] == "2" and len(c.summary) > 0 and len(c.limits) > 0
     assert os.path.exists(os.path.join(c.run_folder(1), "scenario.yaml"))
 

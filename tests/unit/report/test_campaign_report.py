@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""deploy/report/campaign_report.py (campaign design "Report"): a campaign.db of the design's schema, made here with
-synthetic numbers — 3 variants × 20 runs, one variant all diverged — gives report.html and its PNGs; a single run
-too; a bad DIR is refused with a clear message and a non-zero exit."""
+"""libs/python/landsim/campaign_report.py (docs/campaigns.md "Tables and report"): a campaign.db of the design's schema,
+made here with synthetic numbers — 3 variants × 20 runs, one variant all diverged — gives report.html and its PNGs; a
+single run too; a renamed column is found and labelled by the schema (the `columns` table); a bad DIR is refused with
+a clear message and a non-zero exit."""
 import math
 import os
 import random
@@ -13,7 +14,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "..", "deploy", "report", "campaign_report.py")
+PACKAGE = os.path.join(HERE, "..", "..", "..", "libs", "python")
 
 DISPERSIONS = ["atmosphere.wind.speed", "atmosphere.wind.direction", "atmosphere.turbulence.seed", "pilot.model"]
 FIGURES = ["sink_rate_mps", "past_threshold_m", "lateral_m", "airspeed_mps", "pitch_deg", "bank_deg",
@@ -30,6 +31,10 @@ CRITERIA = [  # name, column, side, low, high, unit, required
     ("heading", "heading_error_deg", "outside", -5.0, 5.0, "deg", 1e-6),
 ]
 PASS = ["pass_short", "pass_long", "pass_lateral", "pass_sink", "pass_pitch", "pass_bank", "pass_heading", "pass_all"]
+# The schema's quantity, unit and label of the columns the report draws (the rest: their names).
+SCHEMA = {"sink_rate_mps": ("touchdown.sink_rate", "m/s", "sink rate at touchdown"),
+          "past_threshold_m": ("touchdown.past_threshold", "m", "touchdown past the threshold"),
+          "lateral_m": ("touchdown.lateral", "m", "lateral touchdown Zg (positive right)")}
 
 
 def quoted(name):
@@ -88,6 +93,12 @@ def make_campaign(folder, variants, runs, diverged=()):
                "unit TEXT, required_probability REAL, source TEXT)")
     for c in CRITERIA:
         db.execute("INSERT INTO limits VALUES (?, ?, ?, ?, ?, ?, ?, ?)", c + ("AC 120-28D App. 3",))
+    db.execute("CREATE TABLE columns (name TEXT, role TEXT, quantity TEXT, unit TEXT, label TEXT)")
+    schema = [(c, "key", c, "", c) for c in ("run", "variant", "seed", "status", "reason")] + \
+             [(d, "dispersion", d, "", d) for d in DISPERSIONS] + \
+             [(c, "figure") + SCHEMA.get(c, (c, "", c)) for c in FIGURES + APPROACH] + \
+             [(p, "criterion", p, "1", p) for p in PASS]
+    db.executemany("INSERT INTO columns VALUES (?, ?, ?, ?, ?)", schema)
     db.execute("CREATE TABLE campaign (key TEXT, value TEXT)")
     for kv in [("file", "deploy/campaigns/test.yaml"), ("base scenario", "deploy/scenarios/autoland.yaml"),
                ("seed", "42"), ("runs", str(runs)), ("variants", ",".join(variants)), ("landsim version", "0.1.0")]:
@@ -97,7 +108,22 @@ def make_campaign(folder, variants, runs, diverged=()):
 
 
 def run_report(folder):
-    return subprocess.run([sys.executable, SCRIPT, folder], capture_output=True, text=True, timeout=300)
+    environment = dict(os.environ, PYTHONPATH=PACKAGE, PYTHONDONTWRITEBYTECODE="1")
+    return subprocess.run(["/usr/bin/python3", "-m", "landsim.campaign_report", folder], capture_output=True, text=True,
+                          timeout=300, env=environment)
+
+
+def rename_column(folder, old, new):
+    """The runs column `old` called `new` wherever the database names it: the runs table, the schema, the limits and
+    the summary."""
+    db = sqlite3.connect(os.path.join(folder, "campaign.db"))
+    db.execute(f"ALTER TABLE runs RENAME COLUMN {quoted(old)} TO {quoted(new)}")
+    for table in ("columns",):
+        db.execute(f"UPDATE {table} SET name = ? WHERE name = ?", (new, old))
+    for table in ("limits", "summary"):
+        db.execute(f'UPDATE {table} SET "column" = ? WHERE "column" = ?', (new, old))
+    db.commit()
+    db.close()
 
 
 class CampaignReport(unittest.TestCase):
@@ -135,6 +161,28 @@ class CampaignReport(unittest.TestCase):
         self.assertIn("no estimate", page)
         self.assertIn("<td>does not meet</td>", page)
         self.assertIn("<td>meets</td>", page)
+
+    def test_a_renamed_column_is_found_and_labelled_by_the_schema(self):
+        make_campaign(self.folder, ["aoa_flare", "pitch_flare"], 12)
+        rename_column(self.folder, "sink_rate_mps", "v_sink")
+        done = run_report(self.folder)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(self.folder, "report.html"), encoding="utf-8") as f:
+            page = f.read()
+        self.assertIn('src="report/hist_v_sink.png"', page)
+        self.assertIn("<h3>Sink rate at touchdown, m/s</h3>", page)  # the schema's label and unit, not the name
+        self.assertIn("<td>sink</td><td>v_sink</td>", page)  # the limit judging it, under its new name
+        self.assertFalse(os.path.exists(os.path.join(self.folder, "report", "hist_sink_rate_mps.png")))
+
+    def test_a_database_without_the_schema_is_refused_naming_it(self):
+        make_campaign(self.folder, ["only"], 3)
+        db = sqlite3.connect(os.path.join(self.folder, "campaign.db"))
+        db.execute("DROP TABLE columns")
+        db.commit()
+        db.close()
+        done = run_report(self.folder)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("campaign.db: no table 'columns'", done.stderr)
 
     def test_a_single_run(self):
         make_campaign(self.folder, ["only"], 1)

@@ -1,11 +1,14 @@
-#!/usr/bin/python3
-"""The HTML report of a campaign (campaign design "Report", docs/campaigns.md): reads DIR/campaign.db and writes
+"""The HTML report of a campaign (docs/campaigns.md "Tables and report"): reads DIR/campaign.db (load_campaign) and writes
 DIR/report.html with its PNGs in DIR/report/ — the summary per variant against AC 120-28D's requirements, the runs'
 statuses, the touchdown footprint over the runway with the limit box, histograms of sink rate, longitudinal and
 lateral touchdown with the limits and the fitted normal (variants side by side), and the dispersed values' ranges.
 
-Usage: campaign_report.py DIR. Debian's Python with python3-matplotlib and python3-numpy (deploy/install-deps).
-Exit 0 when written; 2 with one line on stderr naming what is wrong (no DIR, no database, a table missing)."""
+The quantities it draws are found by the runs table's schema (campaign.db's `columns`: each column's quantity, unit and
+label), not by their columns' names or places.
+
+Usage: python3 -m landsim.campaign_report DIR (`landsim campaign` runs it). Debian's Python with python3-matplotlib,
+numpy and pandas (deploy/install-deps). Exit 0 when written; 2 with one line on stderr naming what is wrong (no DIR,
+no database, a table missing)."""
 import html
 import math
 import os
@@ -19,15 +22,12 @@ import matplotlib.patches as patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# The touchdown figures of docs/specification.md §15 that the report draws (the `runs` columns of the design), with
-# their labels.
-HISTOGRAMS = [
-    ("sink_rate_mps", "sink rate at touchdown, m/s"),
-    ("past_threshold_m", "touchdown past the threshold, m"),
-    ("lateral_m", "lateral touchdown Zg, m (positive right)"),
-]
-# The first touchdown column: the `runs` columns between `reason` and it are the dispersions (the design's order).
-FIRST_FIGURE = "sink_rate_mps"
+from .campaign import load_campaign
+
+# The touchdown figures of docs/specification.md §15 that the report draws, by the quantity the schema says a column
+# holds.
+HISTOGRAMS = ["touchdown.sink_rate", "touchdown.past_threshold", "touchdown.lateral"]
+FOOTPRINT = ("touchdown.past_threshold", "touchdown.lateral")
 RUNWAY_WIDTH_M = 45.0  # 150 ft, the runway AC 120-28D's lateral limit assumes
 STATUSES = ["landed", "end_time", "diverged", "refused"]
 
@@ -40,28 +40,29 @@ def quoted(identifier):
     return '"' + identifier.replace('"', '""') + '"'
 
 
-def open_database(folder):
+def open_campaign(folder):
     if not os.path.isdir(folder):
         raise ReportError(f"{folder}: no such folder")
     path = os.path.join(folder, "campaign.db")
     if not os.path.isfile(path):
         raise ReportError(f"{path}: no such file (run `landsim campaign --collect {folder}` first)")
     try:
-        db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
-        tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
-    except sqlite3.DatabaseError as e:
-        raise ReportError(f"{path}: {e}")
-    for needed in ("runs", "summary", "limits", "campaign"):
-        if needed not in tables:
-            raise ReportError(f"{path}: no table '{needed}'")
-    return db, path
+        return load_campaign(folder), path
+    except KeyError as e:
+        raise ReportError(e.args[0])
+    except (sqlite3.DatabaseError, ValueError) as e:  # pandas wraps SQLite's errors
+        raise ReportError(f"{path}: {e.__cause__ or e}")
 
 
-def table(db, name):
-    """(columns, rows as dicts) of a table, in rowid order."""
-    cursor = db.execute(f"SELECT * FROM {quoted(name)} ORDER BY rowid")
-    columns = [d[0] for d in cursor.description]
-    return columns, [dict(zip(columns, r)) for r in cursor.fetchall()]
+def records(frame):
+    """A DataFrame's rows as dicts of Python values, SQLite's NULL as None."""
+    return frame.astype(object).where(frame.notna(), None).to_dict("records")
+
+
+def axis_label(column):
+    """'sink rate at touchdown, m/s' from the schema's row of a column."""
+    unit = column["unit"]
+    return column["label"] + (f", {unit}" if unit and unit != "1" else "")
 
 
 def variants_of(runs):
@@ -97,11 +98,12 @@ def colours(variants):
     return {v: cycle[i % len(cycle)] for i, v in enumerate(variants)}
 
 
-def footprint(runs, limits, variants, out):
+def footprint(runs, limits, variants, columns, out):
+    along, across = columns
     fig, ax = plt.subplots(figsize=(11, 4.2))
-    longitudinal = limit_lines(limits, "past_threshold_m")
-    lateral = limit_lines(limits, "lateral_m")
-    xs = [v for v in (landed_values(runs, var, "past_threshold_m") for var in variants) if v.size]
+    longitudinal = limit_lines(limits, along["name"])
+    lateral = limit_lines(limits, across["name"])
+    xs = [v for v in (landed_values(runs, var, along["name"]) for var in variants) if v.size]
     far = max([x for x, _ in longitudinal] + [float(np.max(v)) for v in xs] + [900.0])
     near = min([0.0] + [float(np.min(v)) for v in xs])
     runway_end = far * 1.25
@@ -119,14 +121,13 @@ def footprint(runs, limits, variants, out):
                                        zorder=2, label="touchdown limits"))
     for var in variants:
         sel = [r for r in runs if r["variant"] == var and r["status"] == "landed"
-               and r.get("past_threshold_m") is not None and r.get("lateral_m") is not None]
-        ax.scatter([r["past_threshold_m"] for r in sel], [r["lateral_m"] for r in sel], s=12, alpha=0.75,
+               and r.get(along["name"]) is not None and r.get(across["name"]) is not None]
+        ax.scatter([r[along["name"]] for r in sel], [r[across["name"]] for r in sel], s=12, alpha=0.75,
                    color=colours(variants)[var], zorder=3, label=f"{var} ({len(sel)} landed)")
     ax.set_xlim(min(near, 0.0) - 0.05 * runway_end, runway_end)
     ylim = max([RUNWAY_WIDTH_M * 0.75] + [abs(y) * 1.2 for y, _ in lateral])
     ax.set_ylim(ylim, -ylim)  # positive right is down: the view from above, landing to the right
-    ax.set(xlabel="past the threshold, m", ylabel="lateral Zg, m (positive right)",
-           title="touchdown footprint over the runway")
+    ax.set(xlabel=axis_label(along), ylabel=axis_label(across), title="touchdown footprint over the runway")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
@@ -223,11 +224,7 @@ def status_section(runs, variants):
     return html_table(["variant", "runs"] + STATUSES + ["other", "reasons (most frequent)"], rows)
 
 
-def dispersion_section(run_columns, runs):
-    try:
-        dispersed = run_columns[run_columns.index("reason") + 1:run_columns.index(FIRST_FIGURE)]
-    except ValueError:
-        return "<p>the runs table has no reason or sink_rate_mps column</p>"
+def dispersion_section(dispersed, runs):
     per_run = {r["run"]: r for r in runs}  # every variant of a run flies the same world
     rows = []
     for key in dispersed:
@@ -252,24 +249,27 @@ tr.none td:last-child{color:#777}img{max-width:100%;border:1px solid #ddd;margin
 
 
 def write_report(folder):
-    db, path = open_database(folder)
-    run_columns, runs = table(db, "runs")
-    for needed in ("run", "variant", "status", "reason", FIRST_FIGURE, "past_threshold_m", "lateral_m"):
-        if needed not in run_columns:
-            raise ReportError(f"{path}: table 'runs' has no column '{needed}'")
-    _, summary = table(db, "summary")
-    _, limits = table(db, "limits")
-    _, campaign = table(db, "campaign")
+    campaign, path = open_campaign(folder)
+    try:
+        drawn = [campaign.column(q) for q in HISTOGRAMS]
+        along, across = (campaign.column(q) for q in FOOTPRINT)
+    except KeyError as e:
+        raise ReportError(e.args[0])
+    for column in ["run", "variant", "status", "reason"] + [c["name"] for c in drawn]:
+        if column not in campaign.runs.columns:
+            raise ReportError(f"{path}: table 'runs' has no column '{column}'")
+    runs, summary, limits = records(campaign.runs), records(campaign.summary), records(campaign.limits)
     variants = variants_of(runs) or ["(no runs)"]
     images = os.path.join(folder, "report")
     os.makedirs(images, exist_ok=True)
     pictures = [("footprint.png", "Touchdown footprint")]
-    footprint(runs, limits, variants, os.path.join(images, "footprint.png"))
-    for column, label in HISTOGRAMS:
-        name = f"hist_{column}.png"
-        histogram(runs, limits, variants, column, label, os.path.join(images, name))
+    footprint(runs, limits, variants, (along, across), os.path.join(images, "footprint.png"))
+    for column in drawn:
+        name = f"hist_{column['name']}.png"
+        label = axis_label(column)
+        histogram(runs, limits, variants, column["name"], label, os.path.join(images, name))
         pictures.append((name, label[0].upper() + label[1:]))
-    about = html_table(["key", "value"], [[cell(c.get("key")), cell(c.get("value"))] for c in campaign])
+    about = html_table(["key", "value"], [[cell(k), cell(v)] for k, v in campaign.info.items()])
     limit_rows = [[cell(lim["criterion"]), cell(lim["column"]), cell(lim["side"]), cell(lim["limit_low"]),
                    cell(lim["limit_high"]), cell(lim["unit"]), cell(lim["required_probability"], "p"),
                    cell(lim["source"])] for lim in limits]
@@ -289,7 +289,7 @@ def write_report(folder):
     ]
     page += [f'<h3>{html.escape(title)}</h3><img src="report/{name}" alt="{html.escape(title)}">'
              for name, title in pictures]
-    page += ["<h2>Dispersed values</h2>", dispersion_section(run_columns, runs), "</body></html>"]
+    page += ["<h2>Dispersed values</h2>", dispersion_section(campaign.of_role("dispersion"), runs), "</body></html>"]
     with open(os.path.join(folder, "report.html"), "w", encoding="utf-8") as f:
         f.write("\n".join(page) + "\n")
     return os.path.join(folder, "report.html")
@@ -297,7 +297,7 @@ def write_report(folder):
 
 def main(argv):
     if len(argv) != 2:
-        print("usage: campaign_report.py DIR (a campaign folder holding campaign.db)", file=sys.stderr)
+        print("usage: python3 -m landsim.campaign_report DIR (a campaign folder holding campaign.db)", file=sys.stderr)
         return 2
     try:
         print(f"campaign_report: wrote {write_report(argv[1])}")
