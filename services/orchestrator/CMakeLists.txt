@@ -30,7 +30,8 @@ target_link_options(landsim_runtime PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 set_target_properties(landsim_runtime PROPERTIES PREFIX "" OUTPUT_NAME landsim-runtime
                                                  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-add_executable(landsim main.cpp runtime_commands.cpp runtime_module.cpp design_report.cpp trim_report.cpp flare_zone_report.cpp
+add_executable(landsim main.cpp commands.cpp run_command.cpp offline_commands.cpp runtime_commands.cpp runtime_module.cpp
+                       design_report.cpp trim_report.cpp flare_zone_report.cpp
                        takeover_report.cpp
                        campaign_command.cpp campaign_pool.cpp campaign_run.cpp campaign_progress.cpp
                        campaign_folder.cpp campaign_limits.cpp campaign_collect.cpp campaign_summary.cpp)
