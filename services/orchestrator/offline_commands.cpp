@@ -5,6 +5,18 @@
 #include "landsim/sim/scenario.hpp"
 
 namespace landsim::orchestrator {
+namespace {
+
+// The aircraft and its trim point, of trim and design (design trims in level flight: no flight path).
+void add_trim_point(CLI::App* cmd, AircraftAtTrim& o, bool flight_path) {
+  cmd->add_option("aircraft", o.aircraft, "aircraft YAML")->required();
+  cmd->add_option("--config", o.config, "configuration name");
+  cmd->add_option("--airspeed", o.airspeed, "true airspeed, m/s");
+  if (flight_path) cmd->add_option("--flight-path", o.flight_path, "flight-path angle, deg");
+  cmd->add_option("--height", o.height, "height, m");
+}
+
+}  // namespace
 
 CLI::App* add_validate_command(CLI::App& app, ValidateOptions& o) {
   auto* cmd = app.add_subcommand("validate", "check a scenario file (and its aircraft file)");
@@ -21,21 +33,14 @@ int validate(const ValidateOptions& o) {
 
 CLI::App* add_trim_command(CLI::App& app, AircraftAtTrim& o) {
   auto* cmd = app.add_subcommand("trim", "trim an aircraft and print its modes");
-  cmd->add_option("aircraft", o.aircraft, "aircraft YAML")->required();
-  cmd->add_option("--config", o.config, "configuration name");
-  cmd->add_option("--airspeed", o.airspeed, "true airspeed, m/s");
-  cmd->add_option("--flight-path", o.flight_path, "flight-path angle, deg");
-  cmd->add_option("--height", o.height, "height, m");
+  add_trim_point(cmd, o, true);
   cmd->add_option("--modes-csv", o.csv, "write the eigenvalues of both blocks to this CSV");
   return cmd;
 }
 
 CLI::App* add_design_command(CLI::App& app, AircraftAtTrim& o) {
   auto* cmd = app.add_subcommand("design", "design the autopilot loops (docs/specification.md §5, §6) for an aircraft at a trim");
-  cmd->add_option("aircraft", o.aircraft, "aircraft YAML")->required();
-  cmd->add_option("--config", o.config, "configuration name");
-  cmd->add_option("--airspeed", o.airspeed, "true airspeed, m/s");
-  cmd->add_option("--height", o.height, "height, m");
+  add_trim_point(cmd, o, false);
   cmd->add_option("--responses-csv", o.csv, "write the loops' step responses to this CSV");
   return cmd;
 }
