@@ -15,11 +15,13 @@ target_include_directories(landsim_service_common INTERFACE ${CMAKE_CURRENT_SOUR
 landsim_service(atmosphere landsim_simulation)
 landsim_service(ship landsim_table)  # --replay: the states of a run's recording (landsim_table: SQLite)
 landsim_service(plant landsim_simulation)
+target_sources(landsim-plant PRIVATE plant/plant_service.cpp)
 landsim_service(autopilot landsim_simulation)
 target_link_libraries(landsim-autopilot PRIVATE landsim_trajopt_client)  # the desired trajectory from trajopt
 landsim_service(pilot landsim_simulation)
 target_link_libraries(landsim-pilot PRIVATE landsim_trajopt_client)  # the §11 regulator plan from trajopt (issue 17)
 landsim_service(recorder landsim_table)  # the topic recording's SQLite (landsim_table: the simulation and SQLite)
+target_sources(landsim-recorder PRIVATE recorder/recorder.cpp)
 # The IDL the recording stores beside each type (docs/recording.md), read where the DDS profile is: the source tree.
 target_compile_definitions(landsim-recorder PRIVATE LANDSIM_IDL_DIR="${PROJECT_SOURCE_DIR}/idl")
 add_subdirectory(trajopt)

@@ -21,6 +21,24 @@
 namespace landsim::orchestrator {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The run's services placed on this host (none without a scenario), checked before anything starts.
+std::vector<Launch> services_here(const sim::Deployment& d, const sim::DeploymentHost& me, const std::string& scenario,
+                                  int domain, const std::string& out) {
+  std::vector<Launch> here;
+  if (scenario.empty()) return here;
+  const sim::Scenario s = sim::load_scenario(scenario);
+  // No run id: each joins the run of the domain's orchestrator (roster.hpp).
+  const dds::Topology run = services::run_topology(s);
+  for (const Launch& l : place(d, me.name, launches(run, {}, domain, fs::absolute(scenario).string(), out, "", ""),
+                               run.vehicles()))
+    if (!l.elsewhere) here.push_back(l);
+  return here;
+}
+
+}  // namespace
+
 int host(const HostOptions& o) {
   const sim::Deployment d = load_deployment(o.deployment);
   if (!o.address.empty()) {  // a machine outside the file: a consumer of the run
@@ -36,19 +54,10 @@ int host(const HostOptions& o) {
     std::cout << host_profile_text(d, me);
     return 0;
   }
-  // The run's services placed here, checked before anything starts.
-  std::vector<Launch> services;
-  std::string out;
-  int domain = o.domain >= 0 ? o.domain : d.domain;
-  if (!o.scenario.empty()) {
-    const sim::Scenario s = sim::load_scenario(o.scenario);
-    out = fs::absolute(o.out.empty() ? "runs/" + fs::path(o.scenario).stem().string() : o.out).string();
-    // No run id: each joins the run of the domain's orchestrator (roster.hpp).
-    const dds::Topology run = services::run_topology(s);
-    for (const Launch& l : place(d, me.name, launches(run, {}, domain, fs::absolute(o.scenario).string(), out, "", ""),
-                                 run.vehicles()))
-      if (!l.elsewhere) services.push_back(l);
-  }
+  const int domain = o.domain >= 0 ? o.domain : d.domain;
+  const std::string out =
+      o.scenario.empty() ? "" : fs::absolute(o.out.empty() ? "runs/" + fs::path(o.scenario).stem().string() : o.out).string();
+  const std::vector<Launch> services = services_here(d, me, o.scenario, domain, out);
   const std::string logs = !o.log_folder.empty() ? o.log_folder : services.empty() ? "." : out + "/" + me.name;
   use_host_profile(d, me, logs);
   dds::install_signal_handlers();

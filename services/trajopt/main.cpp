@@ -60,6 +60,22 @@ Options parse_options(int argc, char** argv) {
 
 struct Cancelled {};
 
+// A request's first reply: the short ones answered at once; the long ones checked here (a bad one is refused at once)
+// and `job` set to solve it on a worker.
+Reply accept(const Request& q, const Models& models, const std::string& name, Job& job) {
+  if (q.request_id().size() == 0) throw RequestError("request_id: empty");
+  if (q.kind() == "ping") return reply_to(q, "ok", name);  // a requester's check that we answer
+  if (q.kind() == "ship_guidance") return answer_ship_guidance(q);
+  if (q.kind() == "glideslope_capture") job = plan_glideslope_capture(q, models);
+  else if (q.kind() == "identify_criterion") job = plan_identify_criterion(q, models);
+  else if (q.kind() == "desired_trajectory") job = plan_desired_trajectory(q, models);
+  else if (q.kind() == "pilot_regulator") job = plan_pilot_regulator(q, models);
+  else throw RequestError("kind: unknown '" + q.kind().to_string() +
+                          "' (ship_guidance | glideslope_capture | identify_criterion | desired_trajectory | "
+                          "pilot_regulator)");
+  return reply_to(q, "progress", "accepted");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -123,20 +139,7 @@ int main(int argc, char** argv) try {
     }, std::chrono::seconds(1));
     for (const Request& q : batch) {
       Job job;
-      answer(q, [&]() -> Reply {
-        if (q.request_id().size() == 0) throw RequestError("request_id: empty");
-        if (q.kind() == "ping") return reply_to(q, "ok", options.name);  // a requester's check that we answer
-        if (q.kind() == "ship_guidance") return answer_ship_guidance(q);
-        // the long ones are checked here (a bad one is refused at once) and solved on a worker
-        if (q.kind() == "glideslope_capture") job = plan_glideslope_capture(q, models);
-        else if (q.kind() == "identify_criterion") job = plan_identify_criterion(q, models);
-        else if (q.kind() == "desired_trajectory") job = plan_desired_trajectory(q, models);
-        else if (q.kind() == "pilot_regulator") job = plan_pilot_regulator(q, models);
-        else throw RequestError("kind: unknown '" + q.kind().to_string() +
-                                "' (ship_guidance | glideslope_capture | identify_criterion | desired_trajectory | "
-                                "pilot_regulator)");
-        return reply_to(q, "progress", "accepted");
-      });
+      answer(q, [&] { return accept(q, models, options.name, job); });
       if (job) workers.push([&answer, &progress, q, job] { answer(q, [&] { return job(progress); }); });
     }
     batch.clear();
