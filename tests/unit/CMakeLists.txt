@@ -87,20 +87,20 @@ set_tests_properties(CampaignReport PROPERTIES TIMEOUT 300)
 add_test(NAME Python.Package COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(Python.Package PROPERTIES TIMEOUT 600 ENVIRONMENT
                      "LANDSIM=$<TARGET_FILE:landsim>;PYTHONPATH=${PROJECT_SOURCE_DIR}/libs/python;PYTHONDONTWRITEBYTECODE=1")
-# services/orchestrator/run_folder.hpp: summary.json and manifest.json by nlohmann-json (issue 16).
+# services/orchestrator/run/run_folder.hpp: summary.json and manifest.json by nlohmann-json (issue 16).
 add_executable(test_run_folder_json services/test_run_folder_json.cpp)
-target_include_directories(test_run_folder_json PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)
+target_include_directories(test_run_folder_json PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator/run)
 target_link_libraries(test_run_folder_json PRIVATE landsim_run_folder nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_run_folder_json PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_run_folder_json DISCOVERY_TIMEOUT 60)
-# services/orchestrator/run_plan.hpp: a distributed run's plan as data, without a participant or a process.
+# services/orchestrator/run/run_plan.hpp: a distributed run's plan as data, without a participant or a process.
 add_executable(test_run_plan services/test_run_plan.cpp)
 target_link_libraries(test_run_plan PRIVATE landsim_run_plan GTest::gtest_main)
 target_compile_definitions(test_run_plan PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_run_plan DISCOVERY_TIMEOUT 60)
-# services/orchestrator/campaign_slurm.hpp: the sbatch scripts of `landsim campaign --slurm`, submitted to a fake sbatch.
+# services/orchestrator/campaign/campaign_slurm.hpp: the sbatch scripts of `landsim campaign --slurm`, submitted to a fake sbatch.
 add_executable(test_campaign_slurm_scripts services/test_campaign_slurm.cpp
-                                           ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign_slurm.cpp)
-target_include_directories(test_campaign_slurm_scripts PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator)
+                                           ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign/campaign_slurm.cpp)
+target_include_directories(test_campaign_slurm_scripts PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign)
 target_link_libraries(test_campaign_slurm_scripts PRIVATE landsim_sim GTest::gtest_main)
 gtest_discover_tests(test_campaign_slurm_scripts DISCOVERY_TIMEOUT 60)

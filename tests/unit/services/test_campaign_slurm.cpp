@@ -1,4 +1,4 @@
-// `landsim campaign --slurm`'s scripts and their submission (services/orchestrator/campaign_slurm.hpp, issue 13,
+// `landsim campaign --slurm`'s scripts and their submission (services/orchestrator/campaign/campaign_slurm.hpp, issue 13,
 // docs/campaigns.md "On Slurm"): what the array's tasks and the collect job run, word for word as the shell reads
 // them; sbatch's job ids and failures. A fake `sbatch` on PATH stands for Slurm (the real one: test_campaign_slurm).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// summary.json and manifest.json are written by nlohmann-json (services/orchestrator/run_folder.hpp, issue 16):
+// summary.json and manifest.json are written by nlohmann-json (services/orchestrator/run/run_folder.hpp, issue 16):
 // valid JSON whatever the names hold, a NaN or an infinity as null with the reason beside, and the provenance of
 // the run in the manifest.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A distributed run's plan (services/orchestrator/run_plan.hpp), computed as data before anything starts: which
+// A distributed run's plan (services/orchestrator/run/run_plan.hpp), computed as data before anything starts: which
 // services start here and which elsewhere, their command lines, the manifest — no participant, no process.
 #include <gtest/gtest.h>
 
