@@ -1,4 +1,4 @@
-// campaign design "Statistics": one row of the summary table.
+// docs/campaigns.md "Statistics after AC 120-28D": one row of the summary table.
 #include "landsim/campaign/summary.hpp"
 
 #include <algorithm>

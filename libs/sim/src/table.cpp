@@ -1,4 +1,4 @@
-// campaign design "Generic table": the SQLite and CSV writers of sim::Table (table.hpp).
+// docs/campaigns.md "Tables and report": the SQLite and CSV writers of sim::Table (table.hpp).
 #include "landsim/sim/table.hpp"
 
 #include <cmath>

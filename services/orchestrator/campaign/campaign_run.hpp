@@ -19,7 +19,7 @@ std::string rows_file_of(const std::string& dir, long run);    // DIR/runs/0017/
 struct RunsColumn {
   std::string name, role, quantity, unit, label;
 };
-// The `runs` table's columns for this campaign, in order (campaign design "Run folder layout"), and their names.
+// The `runs` table's columns for this campaign, in order (docs/campaigns.md "Results"), and their names.
 std::vector<RunsColumn> runs_schema(const sim::Campaign& c);
 std::vector<std::string> runs_columns(const sim::Campaign& c);
 // The schema as the `columns` table of setup.db and campaign.db: a row a column of `runs`, in its order.

@@ -1,4 +1,4 @@
-// campaign design "Generic table" (libs/sim table.hpp): a campaign's tables through SQLite and CSV, exact.
+// docs/campaigns.md "Tables and report" (libs/sim table.hpp): a campaign's tables through SQLite and CSV, exact.
 #include <gtest/gtest.h>
 
 #include <cmath>

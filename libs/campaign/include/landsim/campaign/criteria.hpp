@@ -1,7 +1,7 @@
 #pragma once
-// The touchdown criteria of a campaign (campaign design "Statistics"; docs/campaigns.md "Statistics after
-// AC 120-28D"): each one's `runs` column, the side of its limit, and the probability of exceeding it that the AC
-// requires (or ours where the AC gives none), with the source. The limits' values are the base scenario's
+// The touchdown criteria of a campaign (docs/campaigns.md "Statistics after AC 120-28D"): each one's `runs` column,
+// the side of its limit, and the probability of exceeding it that the AC requires (or ours where the AC gives none),
+// with the source. The limits' values are the base scenario's
 // tolerances (sim::TouchdownTolerances, docs/touchdown.md), in the column's unit.
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// One row of a campaign's `summary` table (campaign design "Statistics"): a variant's samples of one criterion's
-// column against its limit — the fit, the counted exceedances, the extrapolated probability and its interval, and
+// One row of a campaign's `summary` table (docs/campaigns.md "Statistics after AC 120-28D"): a variant's samples of
+// one criterion's column against its limit — the fit, the counted exceedances, the extrapolated probability and its interval, and
 // whether the interval's upper bound meets the requirement. Plain values: the orchestrator makes the table.
 #include <vector>
 

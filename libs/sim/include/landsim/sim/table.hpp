@@ -1,6 +1,6 @@
 #pragma once
-// A generic table of results (campaign design "Generic table", issue 13): the campaign's `runs`, `summary`, `limits`
-// and `campaign` tables, written to an SQLite database (readable by the sqlite3 CLI and pandas) and as CSV.
+// A generic table of results (docs/campaigns.md "Tables and report", issue 13): the campaign's `runs`, `summary`,
+// `limits`, `campaign` and `columns` tables, written to an SQLite database (readable by the sqlite3 CLI and pandas) and as CSV.
 //
 // Round trip: every long long, every double (-0.0, subnormals, ±inf included) and every text reads back exactly
 // (read_sqlite; the CSV's %.17g too). NaN is no SQL value: SQLite stores it as NULL, so a NaN cell is written as NULL
