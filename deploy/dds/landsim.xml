@@ -56,11 +56,11 @@
          max_samples slots in /dev/shm that every reader maps and walks through, one slot a sample — the recorder's
          resident memory grew 40 MB over a 1200 s run, the ship's was 130 MB (docs/runtime.md). No liveliness lease
          of their own (the default, infinite): a reader asserted its writer's lease at every sample, a wake-up of
-         the middleware's event thread a sample, in every process (issue 14, docs/runtime.md "Where a frame's time
+         the middleware's event thread a sample, in every process (issue 14, docs/performance.md "Where a frame's time
          goes"); a process that stops is found by its participant's lease of 1.5 s. A write to a full history
          (unacknowledged samples of a lagging reader) blocks 20 ms, then libs/dds tries again, for a minute; in a
          turn on arrival it keeps the sample for its service's own thread instead (the middleware's thread must
-         go back to take the acknowledgements: docs/runtime.md "Turns on arrival"). Resource limits (docs/runtime.md
+         go back to take the acknowledgements: docs/performance.md "Turns on arrival"). Resource limits (docs/runtime.md
          "What a run can hold"): the per-vehicle topics one instance a vehicle, up to 1024 (`landsim run` refuses a
          larger world before anything starts); the batches are unkeyed, one instance of up to 5000 samples in flight
          (a writer with more than 64 vehicles sends several a turn). Fast DDS allocates as samples come, not to these

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""How the cost of a shared world grows with its vehicles (docs/runtime.md "Many vehicles"): the table that
+"""How the cost of a shared world grows with its vehicles (docs/performance.md "Many vehicles"): the table that
 `tests/bench/many_vehicles.sh BUILD SECONDS COUNTS TABLE.csv` writes, as two panels — the frame's wall time,
 distributed and in one process, and each process's CPU per vehicle-frame of the distributed run."""
 import argparse

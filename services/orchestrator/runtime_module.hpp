@@ -2,7 +2,7 @@
 // The distributed runtime as a module that `landsim` loads on its first distributed command (issue 14): the
 // in-process commands (`run --in-process`, `validate`, `campaign`, the reports) never map Fast DDS and OpenSSL,
 // whose loading — some 560 page faults of ~35 µs each on these machines — was a quarter of a 150 s in-process run
-// (docs/runtime.md "In one process"). The module is build/bin/landsim-runtime.so, beside the executable.
+// (docs/performance.md "In one process"). The module is build/bin/landsim-runtime.so, beside the executable.
 #include "capacity_check.hpp"
 #include "distributed.hpp"
 #include "echo_command.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The in-process benchmark (issue 14, docs/runtime.md "In one process"): the whole command
+# The in-process benchmark (issue 14, docs/performance.md "In one process"): the whole command
 # `landsim run deploy/scenarios/turbulence.yaml --in-process` — 150 s of level flight at 100 Hz in moderate Dryden
 # turbulence with a 10 kt crosswind, its default output (a CSV row a frame) — against JSBSim's 737 on the same flight
 # (../shared/bench/jsbsim, its README), the two timed in turn in the same run: the machine is shared and noisy, so

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# How the cost of a shared world grows with its vehicles (issue 37, docs/runtime.md "Many vehicles"; not a timed
+# How the cost of a shared world grows with its vehicles (issue 37, docs/performance.md "Many vehicles"; not a timed
 # test): shared_world.yaml's four variants copied to 1, 8, 16, 64 and 256 vehicles (tests/integration/many_vehicles.py),
 # each world flown distributed and in process in turn in the same run (the machine is shared and noisy: ratios). For
 # each: the real-time factor from the first grant (distributed) and of the whole command (in process), the frame's

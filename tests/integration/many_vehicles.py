@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A world of N vehicles (issue 37, docs/runtime.md "Many vehicles"): shared_world.yaml's four variants copied until
+"""A world of N vehicles (issue 37, docs/performance.md "Many vehicles"): shared_world.yaml's four variants copied until
 there are N, each copy 200 m further out and 200 m · tan 3° higher (its altitude hold's target with it), so that every
 copy flies the same approach as the first, in the same turbulent field, beside the others.
 

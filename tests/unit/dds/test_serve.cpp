@@ -1,4 +1,4 @@
-// Participant::serve (issue 14, docs/runtime.md "Turns on arrival"): a service's turns run on the middleware's thread
+// Participant::serve (issue 14, docs/performance.md "Turns on arrival"): a service's turns run on the middleware's thread
 // of the sample that makes them due, in order, never overlapping; what a turn throws, or a wait inside a turn on
 // arrival, ends serve() with the error on the serving thread. Two participants of one process on a domain of their
 // own (shared memory and loopback), as the plant and an autopilot.

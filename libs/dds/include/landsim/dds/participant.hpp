@@ -98,12 +98,12 @@ class Participant {
   bool wait_until(const std::function<bool()>& ready, std::chrono::milliseconds timeout);
   // From now on wait_until() looks at ready() every `period` instead of at every arrival: for a process outside
   // the lockstep's critical path (the recorder, the orchestrator), whose thread a sample woke up to three times
-  // a frame (issue 14, docs/runtime.md "Where a frame's time goes"); the samples then come in batches.
+  // a frame (issue 14, docs/performance.md "Where a frame's time goes"); the samples then come in batches.
   void poll_every(std::chrono::microseconds period) { poll_ = period; }
   // The lock the endpoints' stores use (one per participant: the wait's predicate reads them).
   std::mutex& mutex() { return mutex_; }
 
-  // A service's loop (issue 14, docs/runtime.md "Turns on arrival"): turn() each time ready() holds, until turn()
+  // A service's loop (issue 14, docs/performance.md "Turns on arrival"): turn() each time ready() holds, until turn()
   // returns false, ready() or turn() throws (serve() rethrows it) or a signal asks to stop. ready() is a predicate
   // of wait_until(). With on_arrival, the turn runs on the middleware's thread of the sample that made ready()
   // true instead of waking this one (a hop of the frame 16-35 us shorter on this machine, landsim-dds-ping); such

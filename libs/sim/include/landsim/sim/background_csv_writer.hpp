@@ -1,5 +1,5 @@
 #pragma once
-// An in-process run's frames written on a thread of their own (issue 14, docs/runtime.md "In one process"): each row
+// An in-process run's frames written on a thread of their own (issue 14, docs/performance.md "In one process"): each row
 // is formatted and written while the next frames fly, kBatch samples at a time, and each batch is flushed whole, so
 // the file holds whole rows only (csv_writer.hpp). A write that failed on the thread (a full disk) is thrown by the
 // next write() that hands a batch over, or by close().
