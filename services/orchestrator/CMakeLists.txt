@@ -38,17 +38,28 @@ target_link_options(landsim_runtime PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 set_target_properties(landsim_runtime PROPERTIES PREFIX "" OUTPUT_NAME landsim-runtime
                                                  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-add_executable(landsim main.cpp commands.cpp run_command.cpp offline_commands.cpp runtime_commands.cpp runtime_module.cpp
-                       python_command.cpp
+# What the commands share: the runtime module's loader (runtime_module.hpp) and Debian's Python with libs/python.
+add_library(landsim_cli_support STATIC runtime_module.cpp python_command.cpp)
+target_include_directories(landsim_cli_support PUBLIC ${orchestrator_folders})
+target_link_libraries(landsim_cli_support PUBLIC landsim_simulation PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(landsim_cli_support PRIVATE LANDSIM_PYTHON_DIR="${CMAKE_SOURCE_DIR}/libs/python")
+
+# The Monte Carlo campaign (docs/campaigns.md), a library of its own: the campaign's folder, its runs (in this process,
+# or through the runtime module), their pool, the collection with its statistics and report, the Slurm scripts.
+add_library(landsim_campaign_runner STATIC campaign/campaign_command.cpp campaign/campaign_pool.cpp campaign/campaign_run.cpp
+                                           campaign/campaign_progress.cpp campaign/campaign_folder.cpp
+                                           campaign/campaign_limits.cpp campaign/campaign_collect.cpp
+                                           campaign/campaign_summary.cpp campaign/campaign_slurm.cpp)
+target_link_libraries(landsim_campaign_runner PUBLIC landsim_cli_support landsim_run_folder landsim_sim landsim_campaign
+                                              CLI11::CLI11)
+target_compile_definitions(landsim_campaign_runner PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(landsim main.cpp commands.cpp run_command.cpp offline_commands.cpp runtime_commands.cpp
                        reports/design_report.cpp reports/trim_report.cpp reports/flare_zone_report.cpp
-                       reports/takeover_report.cpp
-                       campaign/campaign_command.cpp campaign/campaign_pool.cpp campaign/campaign_run.cpp
-                       campaign/campaign_progress.cpp campaign/campaign_folder.cpp campaign/campaign_limits.cpp
-                       campaign/campaign_collect.cpp campaign/campaign_summary.cpp campaign/campaign_slurm.cpp)
-target_link_libraries(landsim PRIVATE landsim_run_folder landsim_sim landsim_campaign CLI11::CLI11 yaml-cpp
+                       reports/takeover_report.cpp)
+target_link_libraries(landsim PRIVATE landsim_campaign_runner landsim_cli_support landsim_run_folder landsim_sim CLI11::CLI11 yaml-cpp
                                       spdlog::spdlog ${CMAKE_DL_LIBS})
-target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}"
-                                   LANDSIM_PYTHON_DIR="${CMAKE_SOURCE_DIR}/libs/python")
+target_compile_definitions(landsim PRIVATE LANDSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(landsim landsim_runtime landsim_commit)  # building `landsim` builds what it loads; --version
 target_include_directories(landsim PRIVATE ${CMAKE_BINARY_DIR}/generated ${orchestrator_folders})
 

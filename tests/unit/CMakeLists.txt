@@ -99,8 +99,6 @@ target_link_libraries(test_run_plan PRIVATE landsim_run_plan GTest::gtest_main)
 target_compile_definitions(test_run_plan PRIVATE LANDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_run_plan DISCOVERY_TIMEOUT 60)
 # services/orchestrator/campaign/campaign_slurm.hpp: the sbatch scripts of `landsim campaign --slurm`, submitted to a fake sbatch.
-add_executable(test_campaign_slurm_scripts services/test_campaign_slurm.cpp
-                                           ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign/campaign_slurm.cpp)
-target_include_directories(test_campaign_slurm_scripts PRIVATE ${PROJECT_SOURCE_DIR}/services/orchestrator ${PROJECT_SOURCE_DIR}/services/orchestrator/campaign)
-target_link_libraries(test_campaign_slurm_scripts PRIVATE landsim_sim GTest::gtest_main)
+add_executable(test_campaign_slurm_scripts services/test_campaign_slurm.cpp)
+target_link_libraries(test_campaign_slurm_scripts PRIVATE landsim_campaign_runner GTest::gtest_main)
 gtest_discover_tests(test_campaign_slurm_scripts DISCOVERY_TIMEOUT 60)
